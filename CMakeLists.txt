@@ -56,6 +56,7 @@ add_library(rotkey_io STATIC
   src/io/base64.cpp
   src/io/glb.cpp
   src/io/gltf_uri.cpp
+  src/io/gltf_buffer_sources.cpp
   src/io/gltf_accessor.cpp
   src/io/gltf_references.cpp
   src/io/gltf_read.cpp

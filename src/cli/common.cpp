@@ -1,6 +1,9 @@
 #include "common.hpp"
 
+#include <cerrno>
+#include <cstdlib>
 #include <iostream>
+#include <limits>
 
 #include "rotkey/io/bvh.hpp"
 #include "rotkey/io/json.hpp"
@@ -31,14 +34,35 @@ void reportVerbose(const CommonOptions& common, const std::string& what) {
   if (common.verbose && !common.quiet) std::cerr << "rotkey: " << what << '\n';
 }
 
+namespace {
+
+// ROTKEY_MAX_BUFFER_MIB: the glTF buffer limit, for build servers that trust bigger assets (an
+// environment variable, so that batch's workers and wrapper scripts carry it without flags).
+Result<size_t> maxBufferBytes() {
+  const char* text = std::getenv("ROTKEY_MAX_BUFFER_MIB");
+  if (text == nullptr || *text == '\0') return io::kDefaultMaxBufferBytes;
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long mib = std::strtoull(text, &end, 10);
+  if (*end != '\0' || errno != 0 || mib == 0 || mib > (std::numeric_limits<size_t>::max() >> 20) || text[0] == '-') {
+    return Status{Code::kUsage, "", std::string("ROTKEY_MAX_BUFFER_MIB=") + text + ": must be a whole number of MiB, at least 1"};
+  }
+  return static_cast<size_t>(mib) << 20;
+}
+
+}  // namespace
+
 Result<LoadedInput> loadInput(const std::string& path, const LoadOptions& options) {
   Result<io::Format> format = io::resolveFormat(path, options.from, "--from");
   if (!format.ok()) return format.status();
   LoadedInput input{format.value(), {}, nullptr, {}};
   if (format.value() == io::Format::kGltf || format.value() == io::Format::kGlb) {
+    Result<size_t> max_buffer_bytes = maxBufferBytes();
+    if (!max_buffer_bytes.ok()) return max_buffer_bytes.status();
     Result<std::vector<unsigned char>> bytes = io::readInputBytes(path);
     if (!bytes.ok()) return bytes.status();
-    io::GltfReadOptions read{path, format.value() == io::Format::kGlb, options.allow_outside_paths, options.defer_gltf_values};
+    io::GltfReadOptions read{path, format.value() == io::Format::kGlb, options.allow_outside_paths, options.defer_gltf_values,
+                             max_buffer_bytes.value()};
     Result<io::GltfInput> gltf = io::readGltf(std::move(bytes).value(), read);
     if (!gltf.ok()) return gltf.status();
     input.clip = std::move(gltf.value().clip);

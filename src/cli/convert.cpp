@@ -58,6 +58,8 @@ int runConvert(const ConvertOptions& options, const CommonOptions& common) {
   }
   if (!options.into.empty() && json_output) return reportError("", {Code::kUsage, "", "--into writes a glTF asset; give a .gltf or .glb output"});
 
+  Status spared = io::checkStandardOutputIsNotAnInput({options.input, options.into}, {options.output});
+  if (!spared.ok()) return reportError("", spared);
   const LoadOptions load{options.from, options.allow_outside_paths, options.scale, options.strict};
   const std::string input_name = displayName(options.input);
   Result<LoadedInput> loaded = loadInput(options.input, load);

@@ -1,16 +1,18 @@
 #include "output.hpp"
 
-#include "rotkey/io/file.hpp"
-
 namespace rotkey::cli {
 
-Status writeClip(const Clip& clip, const OutputRequest& request, Warnings* warnings) {
+Result<std::vector<io::OutputFile>> clipFiles(const Clip& clip, const OutputRequest& request, Warnings* warnings) {
   if (request.format == io::Format::kJson) {
-    return io::writeOutputs({{request.path, io::writeKeyframesJson(clip, request.json)}});
+    return std::vector<io::OutputFile>{{request.path, io::writeKeyframesJson(clip, request.json)}};
   }
-  if (request.format == io::Format::kBvh) return {Code::kUsage, "", "rotkey reads BVH but does not write it"};
+  if (request.format == io::Format::kBvh) return Status{Code::kUsage, "", "rotkey reads BVH but does not write it"};
   io::GltfWriteOptions options{request.path, request.format == io::Format::kGlb, request.embed};
-  Result<std::vector<io::OutputFile>> files = io::writeGltf(clip, request.asset, options, warnings);
+  return io::writeGltf(clip, request.asset, options, warnings);
+}
+
+Status writeClip(const Clip& clip, const OutputRequest& request, Warnings* warnings) {
+  Result<std::vector<io::OutputFile>> files = clipFiles(clip, request, warnings);
   if (!files.ok()) return files.status();
   return io::writeOutputs(files.value());
 }

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "rotkey/io/file.hpp"
 #include "rotkey/io/format.hpp"
 #include "rotkey/io/gltf.hpp"
 #include "rotkey/io/json.hpp"
@@ -17,6 +18,10 @@ struct OutputRequest {
   io::JsonWriteOptions json;
   bool embed = false;
 };
+
+// The files a clip becomes in the request's format (a .gltf may bring a .bin). Errors:
+// kInvalidInput for tracks glTF cannot hold (named).
+Result<std::vector<io::OutputFile>> clipFiles(const Clip& clip, const OutputRequest& request, Warnings* warnings);
 
 // Serialises and writes atomically. Errors: kInvalidInput for tracks glTF cannot hold (named),
 // kOutputFailed when writing fails.

@@ -106,6 +106,8 @@ int runPlot(const PlotOptions& options, const CommonOptions& common) {
   if (format.representation != Representation::kQuaternion && !euler) {
     return reportError("", {Code::kUsage, "", "plot draws quaternions or Euler/fixed angles"});
   }
+  Status spared = io::checkStandardOutputIsNotAnInput({options.input}, {options.output});
+  if (!spared.ok()) return reportError("", spared);
   const std::string name = displayName(options.input);
   Result<LoadedInput> loaded = loadInput(options.input, {options.from, options.allow_outside_paths, 1.0, false});
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : name, loaded.status());

@@ -87,6 +87,8 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
     return usage("glTF stores quaternions; --rotation " + options.rotation + " is for JSON output");
   }
 
+  Status spared = io::checkStandardOutputIsNotAnInput({options.input}, {options.output, options.report});
+  if (!spared.ok()) return reportError("", spared);
   const std::string input_name = displayName(options.input);
   // glTF values are read channel by channel below, so that all of them are never decoded at once.
   Result<LoadedInput> loaded = loadInput(options.input, {options.from, options.allow_outside_paths, options.scale, options.strict, true});
@@ -169,14 +171,13 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
 
   OutputRequest request{options.output, output_format.value(), json_output ? nullptr : input.asset.get(), choice.value().json, options.embed};
   Warnings warnings;
-  std::vector<io::OutputFile> extra;
-  Status written = writeClip(output, request, &warnings);
+  Result<std::vector<io::OutputFile>> files = clipFiles(output, request, &warnings);
   for (const std::string& warning : warnings) reportWarning(common, options.output, warning);
-  if (!written.ok()) return reportError(written.code == Code::kOutputFailed ? "" : input_name, written);
-  if (!options.report.empty()) {
-    Status report_written = io::writeOutputs({{options.report, reportJson(reports)}});
-    if (!report_written.ok()) return reportError("", report_written);
-  }
+  if (!files.ok()) return reportError(input_name, files.status());
+  // The report is written with the output, so that on any error neither is.
+  if (!options.report.empty()) files.value().push_back({options.report, reportJson(reports)});
+  Status written = io::writeOutputs(files.value());
+  if (!written.ok()) return reportError("", written);
   return 0;
 }
 

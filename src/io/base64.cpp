@@ -26,4 +26,25 @@ std::string base64Encode(const std::string& bytes) {
   return out;
 }
 
+long long base64DecodedSize(std::string_view text, size_t* bad_at) {
+  size_t length = text.size();
+  size_t padding = 0;
+  while (length > 0 && padding < 2 && text[length - 1] == '=') --length, ++padding;
+  for (size_t n = 0; n < length; ++n) {
+    const char c = text[n];
+    const bool in_alphabet = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' || c == '/';
+    if (!in_alphabet) {
+      *bad_at = n;
+      return -1;
+    }
+  }
+  // Groups of 4 characters hold 3 bytes; a last group of 2 or 3 characters holds 1 or 2.
+  const size_t rest = length % 4;
+  if (rest == 1 || (padding > 0 && (length + padding) % 4 != 0)) {
+    *bad_at = text.size();
+    return -1;
+  }
+  return static_cast<long long>(length / 4 * 3 + (rest == 0 ? 0 : rest - 1));
+}
+
 }  // namespace rotkey::io

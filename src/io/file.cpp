@@ -75,6 +75,68 @@ Result<Storage> readInputAs(const std::string& path) {
   return bytes;
 }
 
+// Where one output goes: a regular file (new or existing, through symlinks) is replaced
+// atomically; standard output and other streams (a pipe, a terminal, /dev/null, /dev/full) are
+// written in place, since they cannot be renamed over.
+struct Target {
+  bool atomic = true;
+  std::string path;  // the file to replace, or the stream to open; "-" for standard output
+};
+
+Result<Target> resolveTarget(const std::string& path) {
+  if (path == "-") return Target{false, "-"};
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) {
+    if (errno == ENOENT) return Target{true, path};
+    return outputError(path, std::strerror(errno));
+  }
+  if (S_ISDIR(info.st_mode)) return outputError(path, "is a directory");
+  if (!S_ISREG(info.st_mode)) return Target{false, path};
+  // Replace the file a symlink names, not the link itself.
+  std::error_code error;
+  const std::filesystem::path real = std::filesystem::canonical(path, error);
+  return Target{true, error ? path : real.string()};
+}
+
+// Writes a temporary file beside `target` holding the whole output, flushed to disk; returns
+// its name.
+Result<std::string> writeTemporary(const std::string& target, const OutputFile& file) {
+  const std::filesystem::path final_path(target);
+  const std::filesystem::path folder = final_path.has_parent_path() ? final_path.parent_path() : ".";
+  std::string pattern = (folder / ("." + final_path.filename().string() + ".rotkey-XXXXXX")).string();
+  const int fd = ::mkstemp(pattern.data());
+  if (fd < 0) return outputError(file.path, std::strerror(errno));
+  // Match what a plain create would give (mkstemp makes 0600): 0666 less the umask.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
+  const bool written = writeAll(fd, file.bytes) && writeAll(fd, file.tail) && ::fsync(fd) == 0;
+  const int saved = errno;
+  if (::close(fd) != 0 || !written) {
+    const int reason = written ? errno : saved;
+    ::unlink(pattern.c_str());
+    return outputError(file.path, std::strerror(reason));
+  }
+  return pattern;
+}
+
+Status writeStream(const std::string& path, const OutputFile& file) {
+  const bool is_stdout = path == "-";
+  const std::string name = is_stdout ? "standard output" : file.path;
+  const int fd = is_stdout ? STDOUT_FILENO : ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) return outputError(name, std::strerror(errno));
+  bool written = writeAll(fd, file.bytes) && writeAll(fd, file.tail);
+  int saved = errno;
+  if (!is_stdout && ::close(fd) != 0 && written) written = false, saved = errno;
+  if (!written) return outputError(name, std::strerror(saved));
+  return Status::success();
+}
+
+// The identity of what an input path (or "-", standard input) names, if it exists.
+bool identifyInput(const std::string& path, struct stat* info) {
+  return path == "-" ? ::fstat(STDIN_FILENO, info) == 0 : ::stat(path.c_str(), info) == 0;
+}
+
 }  // namespace
 
 Result<std::string> readInput(const std::string& path) { return readInputAs<std::string>(path); }
@@ -84,56 +146,57 @@ Result<std::vector<unsigned char>> readInputBytes(const std::string& path) {
 }
 
 Status writeOutputs(const std::vector<OutputFile>& files) {
-  struct Pending {
-    std::string temporary;
-    std::string final_path;
-  };
-  std::vector<Pending> pending;
-  auto discard = [&pending]() {
-    for (const Pending& p : pending) ::unlink(p.temporary.c_str());
-  };
+  std::vector<Target> targets;
   for (const OutputFile& file : files) {
-    if (file.path == "-") continue;
-    const std::filesystem::path target(file.path);
-    const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
-    std::string pattern = (folder / ("." + target.filename().string() + ".rotkey-XXXXXX")).string();
-    const int fd = ::mkstemp(pattern.data());
-    if (fd < 0) {
-      const Status s = outputError(file.path, std::strerror(errno));
+    Result<Target> target = resolveTarget(file.path);
+    if (!target.ok()) return target.status();
+    targets.push_back(std::move(target).value());
+  }
+  std::vector<std::string> temporaries(files.size());
+  auto discard = [&temporaries]() {
+    for (const std::string& t : temporaries) {
+      if (!t.empty()) ::unlink(t.c_str());
+    }
+  };
+  for (size_t n = 0; n < files.size(); ++n) {
+    if (!targets[n].atomic) continue;
+    Result<std::string> temporary = writeTemporary(targets[n].path, files[n]);
+    if (!temporary.ok()) {
+      discard();
+      return temporary.status();
+    }
+    temporaries[n] = std::move(temporary).value();
+  }
+  for (size_t n = 0; n < files.size(); ++n) {
+    if (temporaries[n].empty()) continue;
+    if (::rename(temporaries[n].c_str(), targets[n].path.c_str()) != 0) {
+      const Status s = outputError(files[n].path, std::strerror(errno));
       discard();
       return s;
     }
-    pending.push_back({pattern, file.path});
-    // Match what a plain create would give (mkstemp makes 0600): 0666 less the umask.
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    ::fchmod(fd, 0666 & ~mask);
-    const bool written = writeAll(fd, file.bytes) && writeAll(fd, file.tail) && ::fsync(fd) == 0;
-    const int saved = errno;
-    if (::close(fd) != 0 || !written) {
-      const Status s = outputError(file.path, std::strerror(written ? errno : saved));
-      discard();
-      return s;
-    }
+    temporaries[n].clear();
   }
-  for (size_t n = 0; n < pending.size(); ++n) {
-    if (::rename(pending[n].temporary.c_str(), pending[n].final_path.c_str()) != 0) {
-      const Status s = outputError(pending[n].final_path, std::strerror(errno));
-      for (size_t m = n; m < pending.size(); ++m) ::unlink(pending[m].temporary.c_str());
-      return s;
-    }
-  }
-  for (const OutputFile& file : files) {
-    if (file.path != "-") continue;
-    if (!writeAll(STDOUT_FILENO, file.bytes) || !writeAll(STDOUT_FILENO, file.tail)) return outputError("standard output", std::strerror(errno));
+  for (size_t n = 0; n < files.size(); ++n) {
+    if (targets[n].atomic) continue;
+    Status written = writeStream(targets[n].path, files[n]);
+    if (!written.ok()) return written;
   }
   return Status::success();
 }
 
-bool sameFile(const std::string& a, const std::string& b) {
-  if (a == "-" || b == "-") return false;
-  std::error_code error;
-  return std::filesystem::equivalent(a, b, error) && !error;
+Status checkStandardOutputIsNotAnInput(const std::vector<std::string>& inputs, const std::vector<std::string>& outputs) {
+  if (std::find(outputs.begin(), outputs.end(), "-") == outputs.end()) return Status::success();
+  struct stat out {};
+  if (::fstat(STDOUT_FILENO, &out) != 0 || !S_ISREG(out.st_mode)) return Status::success();
+  for (const std::string& input : inputs) {
+    struct stat in {};
+    if (input.empty() || !identifyInput(input, &in)) continue;
+    if (in.st_dev == out.st_dev && in.st_ino == out.st_ino) {
+      return outputError("standard output", "it is the input " + (input == "-" ? std::string("(standard input)") : input) +
+                                                ", which writing in place would destroy (give -o FILE instead: files are replaced atomically)");
+    }
+  }
+  return Status::success();
 }
 
 }  // namespace rotkey::io

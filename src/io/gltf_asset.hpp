@@ -55,4 +55,11 @@ Result<std::string> resolveRelativeUri(const std::string& uri, const std::string
                                        bool allow_outside_paths);
 bool isDataUri(const std::string& uri);
 
+// Checks, before anything is read, where every buffer's bytes come from: a file URI must be one
+// rotkey may read (see resolveRelativeUri) and exist; a data: URI must be base64; each must hold
+// exactly the buffer's byteLength (as tinygltf demands); and all of them together at most `max_bytes`. Image URIs get the
+// path check only (images pass through unread).
+Status checkBufferSources(const nlohmann::ordered_json& document, const std::string& folder, bool allow_outside_paths,
+                          size_t max_bytes);
+
 }  // namespace rotkey::io

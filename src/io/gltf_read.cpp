@@ -19,10 +19,11 @@ namespace {
 using json = nlohmann::ordered_json;
 
 // What the file-system callbacks given to tinygltf may read: files of the input's folder (or
-// anywhere, when allowed), at most kMaxDecodedBufferBytes in total.
+// anywhere, when allowed), at most max_bytes in total.
 struct FileAccess {
   std::filesystem::path folder;
   bool allow_outside = false;
+  size_t max_bytes = 0;
   size_t bytes_read = 0;
   std::string refused;
   // A GLB's BIN chunk, handed to tinygltf as the file kGlbBinName so that it takes the bytes
@@ -72,8 +73,8 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     return false;
   }
   const std::streamoff size = file.tellg();
-  if (size < 0 || static_cast<size_t>(size) > kMaxDecodedBufferBytes - access->bytes_read) {
-    if (err) *err += path + " is larger than the " + std::to_string(kMaxDecodedBufferBytes >> 30) + " GiB rotkey reads\n";
+  if (size < 0 || static_cast<size_t>(size) > access->max_bytes - access->bytes_read) {
+    if (err) *err += path + ": the files add up to more than the " + std::to_string(access->max_bytes >> 20) + " MiB rotkey reads\n";
     return false;
   }
   access->bytes_read += static_cast<size_t>(size);
@@ -102,23 +103,6 @@ std::string firstLine(const std::string& text) {
 
 std::string at(const std::string& base, const char* key, size_t index) {
   return base + "." + key + "[" + std::to_string(index) + "]";
-}
-
-// Checks that every URI the asset names is one rotkey may read, before anything is read.
-Status checkUris(const json& document, bool allow_outside) {
-  for (const char* key : {"buffers", "images"}) {
-    auto list = document.find(key);
-    if (list == document.end() || !list->is_array()) continue;
-    for (size_t n = 0; n < list->size(); ++n) {
-      const json& item = (*list)[n];
-      if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) continue;
-      const std::string uri = item["uri"].get<std::string>();
-      if (isDataUri(uri)) continue;
-      Result<std::string> path = resolveRelativeUri(uri, std::string(key) + "[" + std::to_string(n) + "].uri", allow_outside);
-      if (!path.ok()) return path.status();
-    }
-  }
-  return Status::success();
 }
 
 Interpolation interpolationFor(const std::string& name, Path path, bool* known) {
@@ -356,11 +340,12 @@ Result<GltfInput> readGltf(Bytes bytes, const GltfReadOptions& options) {
     return invalidInput(where, "not valid glTF JSON: " + reason);
   }
   if (!asset->document.is_object()) return invalidInput("", "not a glTF asset (the JSON is not an object)");
-  if (Status uris = checkUris(asset->document, options.allow_outside_paths); !uris.ok()) return uris;
+  Status sources = checkBufferSources(asset->document, asset->folder, options.allow_outside_paths, options.max_buffer_bytes);
+  if (!sources.ok()) return sources;
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(keepImageUndecoded, nullptr);
-  FileAccess access{asset->folder, options.allow_outside_paths, 0, {}, nullptr};
+  FileAccess access{asset->folder, options.allow_outside_paths, options.max_buffer_bytes, 0, {}, nullptr};
   loader.SetFsCallbacks(tinygltf::FsCallbacks{fileExists, expandNothing, readWholeFile, writeNothing, &access});
   tinygltf::Model model;
   std::string err, warn;

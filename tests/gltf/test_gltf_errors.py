@@ -4,12 +4,13 @@ import base64
 import json
 import os
 import struct
+import subprocess
 
 import numpy as np
 import pytest
 
 from gltf_builder import Builder, random_rotations
-from rotkey_test_support import run
+from rotkey_test_support import ROTKEY, run
 
 
 def base_asset():
@@ -176,7 +177,7 @@ def test_bad_base64_in_a_data_uri(tmp_path):
     source = write(tmp_path, base_asset(), lambda d, b: d["buffers"][0].update(uri="data:application/octet-stream;base64,@@@"))
     code, _, err = run("convert", source, "-o", tmp_path / "o.glb")
     assert code == 2
-    assert err.startswith(f"rotkey: error: {source}: glTF: "), err
+    assert err == f"rotkey: error: {source}: buffers[0].uri: data: URI is not valid base64 (character 0 of the data is '@')\n"
 
 
 def test_not_json_and_not_an_object(tmp_path):
@@ -188,3 +189,28 @@ def test_not_json_and_not_an_object(tmp_path):
     source.write_text("[]")
     code, _, err = run("convert", source, "-o", tmp_path / "o.glb")
     assert err == f"rotkey: error: {source}: not a glTF asset (the JSON is not an object)\n"
+
+
+def test_buffers_beyond_the_limit_are_refused_and_the_limit_can_be_raised(tmp_path):
+    b = base_asset()
+    document = json.load(open(b.finish(tmp_path / "base.gltf")))
+    big = bytes(b.data) + b"\0" * (3 << 20)
+    (tmp_path / "big.bin").write_bytes(big)
+    document["buffers"] = [{"uri": "big.bin", "byteLength": len(big)}]
+    source = tmp_path / "big.gltf"
+    source.write_text(json.dumps(document))
+
+    def convert(limit):
+        env = dict(os.environ, ROTKEY_MAX_BUFFER_MIB=limit)
+        result = subprocess.run([ROTKEY, "convert", source, "-o", tmp_path / "o.json"], capture_output=True, env=env, timeout=60)
+        return result.returncode, result.stderr.decode()
+
+    assert convert("2") == (2, f"rotkey: error: {source}: buffers[0].uri: buffers add up to more than the 2 MiB rotkey reads "
+                               "(ROTKEY_MAX_BUFFER_MIB raises the limit)\n")
+    assert convert("4") == (0, "")
+    assert convert("lots") == (1, "rotkey: error: ROTKEY_MAX_BUFFER_MIB=lots: must be a whole number of MiB, at least 1\n")
+    # A data: URI is held to the same limit.
+    document["buffers"] = [{"uri": "data:application/octet-stream;base64," + base64.b64encode(big).decode(),
+                            "byteLength": len(big)}]
+    source.write_text(json.dumps(document))
+    assert convert("2")[0] == 2 and convert("4") == (0, "")

@@ -21,12 +21,16 @@ struct OutputFile {
   std::string tail = {};  // written after bytes: a GLB's BIN chunk, kept apart so it is not copied
 };
 
-// Writes every file atomically: each goes to a temporary file in its own folder, is flushed to
-// disk, and only when all are complete are they renamed into place, so on any error no output
-// file is created or changed. Errors: kOutputFailed with the path and the system's reason.
+// Writes every output: a file (new, or existing through any symlinks) goes to a temporary file
+// in its own folder, is flushed to disk, and only when all are complete are they renamed into
+// place, so on any error no output file is created or changed. Standard output ("-") and other
+// streams (pipes, devices such as /dev/null) are written in place after that. Errors:
+// kOutputFailed with the path and the system's reason.
 Status writeOutputs(const std::vector<OutputFile>& files);
 
-// True when both paths name the same existing file (so an output would replace an input).
-bool sameFile(const std::string& a, const std::string& b);
+// Refuses (kOutputFailed) when one of `outputs` is "-" and standard output is a regular file
+// that is also one of `inputs` ("-" = standard input): `rotkey convert a.json -o - >> a.json`
+// would write into what it reads, in place. Call it before reading the inputs.
+Status checkStandardOutputIsNotAnInput(const std::vector<std::string>& inputs, const std::vector<std::string>& outputs);
 
 }  // namespace rotkey::io

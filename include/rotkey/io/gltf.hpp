@@ -20,9 +20,9 @@ struct GltfAsset;
 
 // Limits on what a file may make rotkey allocate (a hostile accessor can claim 4 billion
 // elements in a few bytes of JSON). Counts are checked against the bytes present before any
-// allocation; these cap what sparse accessors and data URIs could still claim.
-constexpr size_t kMaxAccessorElements = size_t(1) << 28;      // 268M numbers, 2 GiB as doubles
-constexpr size_t kMaxDecodedBufferBytes = size_t(4) << 30;    // 4 GiB of buffers in total
+// allocation; these cap what sparse accessors, data URIs and buffer files could still claim.
+constexpr size_t kMaxAccessorElements = size_t(1) << 28;         // 268M numbers, 2 GiB as doubles
+constexpr size_t kDefaultMaxBufferBytes = size_t(4096) << 20;    // buffers from URIs, in total
 
 struct GltfReadOptions {
   std::string path;                  // the input file ("-" for standard input)
@@ -32,6 +32,8 @@ struct GltfReadOptions {
   // handles tracks one at a time then never holds all of them decoded. Errors in values are
   // then found after errors in times.
   bool defer_values = false;
+  // What data: URIs and buffer files may hold in total (ROTKEY_MAX_BUFFER_MIB sets it).
+  size_t max_buffer_bytes = kDefaultMaxBufferBytes;
 };
 
 struct GltfInput {

@@ -1,0 +1,43 @@
+"""The hostile-input corpus of tests/data/bad (written by its generate.py): every bad file is
+refused by convert and by resample with exit 2 and its exact message, writes nothing and is left
+as it was; every valid twin, which differs from its bad file only where that one is bad, is
+accepted by both."""
+import json
+import os
+
+import pytest
+
+from rotkey_test_support import SOURCE_DIR, run
+
+CORPUS = os.path.join(SOURCE_DIR, "tests", "data", "bad")
+CASES = json.load(open(os.path.join(CORPUS, "cases.json")))
+
+
+def commands(source, out_folder):
+    yield ["convert", source, "-o", out_folder / "out.glb"]
+    yield ["convert", source, "-o", out_folder / "out.json"]
+    yield ["resample", source, "-o", out_folder / "out.glb", "--fps", "30"]
+    yield ["resample", source, "-o", out_folder / "out.json", "--fps", "30", "--threads", "1"]
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c["file"] for c in CASES])
+def test_bad_file_is_refused_by_message_and_nothing_is_written(tmp_path, case):
+    source = os.path.join(CORPUS, case["file"])
+    before = open(source, "rb").read()
+    folder_before = sorted(os.listdir(os.path.dirname(source)))
+    for command in commands(source, tmp_path):
+        code, stdout, err = run("-q", *command)
+        assert code == 2, (command, err)
+        assert err == f"rotkey: error: {source}: {case['message']}\n", command
+        assert stdout == b""
+        assert os.listdir(tmp_path) == []
+    assert open(source, "rb").read() == before
+    assert sorted(os.listdir(os.path.dirname(source))) == folder_before
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c["twin"] for c in CASES])
+def test_valid_twin_is_accepted(tmp_path, case):
+    twin = os.path.join(CORPUS, case["twin"])
+    for command in commands(twin, tmp_path):
+        code, _, err = run("-q", *command)
+        assert (code, err) == (0, ""), command

@@ -1,0 +1,125 @@
+"""Where outputs go and what may not happen to them: files are replaced atomically (through
+symlinks), streams and devices are written in place, a full disk or a folder rotkey may not write
+is exit 4 with nothing left behind, and standard output that is the input is refused."""
+import os
+import shutil
+import subprocess
+import tempfile
+
+import pytest
+
+from rotkey_test_support import ROTKEY, SOURCE_DIR, run
+
+SAMPLE = os.path.join(SOURCE_DIR, "samples", "wave.json")
+NOBODY = 65534
+
+
+def run_redirected(args, stdout_path, mode):
+    """Runs rotkey with standard output opened on stdout_path ("ab" appends, "r+b" writes in place)."""
+    with open(stdout_path, mode) as out:
+        result = subprocess.run([ROTKEY, *map(str, args)], stdout=out, stderr=subprocess.PIPE, timeout=120)
+    return result.returncode, result.stderr.decode()
+
+
+def test_a_folder_rotkey_may_not_write_is_exit_4_and_nothing_is_created():
+    # chmod does not stop root, so as root rotkey runs as nobody for this test.
+    if os.geteuid() == 0 and not hasattr(os, "setuid"):
+        pytest.skip("cannot drop root here")
+    base = tempfile.mkdtemp(prefix="rotkey-readonly-")
+    try:
+        os.chmod(base, 0o755)
+        source = os.path.join(base, "wave.json")
+        shutil.copy(SAMPLE, source)
+        os.chmod(source, 0o644)
+        folder = os.path.join(base, "read-only")
+        os.mkdir(folder, 0o555)
+        os.chmod(folder, 0o555)
+        drop = (lambda: os.setuid(NOBODY)) if os.geteuid() == 0 else None
+        for args in (["convert", source, "-o", os.path.join(folder, "o.glb")],
+                     ["resample", source, "-o", os.path.join(folder, "o.json"), "--fps", "10"],
+                     ["plot", source, "-o", os.path.join(folder, "o.svg")]):
+            result = subprocess.run([ROTKEY, "-q", *args], capture_output=True, timeout=120, preexec_fn=drop)
+            assert result.returncode == 4, result.stderr
+            assert result.stderr.decode() == f"rotkey: error: cannot write {args[3]}: Permission denied\n"
+            assert os.listdir(folder) == []
+        assert open(source, "rb").read() == open(SAMPLE, "rb").read()
+    finally:
+        shutil.rmtree(base)
+
+
+def test_a_full_disk_is_exit_4():
+    code, _, err = run("-q", "convert", SAMPLE, "-o", "/dev/full", "--to", "glb")
+    assert code == 4
+    assert err == "rotkey: error: cannot write /dev/full: No space left on device\n"
+    code, err = run_redirected(["-q", "convert", SAMPLE, "-o", "-", "--to", "json"], "/dev/full", "wb")
+    assert code == 4
+    assert err == "rotkey: error: cannot write standard output: No space left on device\n"
+
+
+def test_devices_and_pipes_are_written_in_place():
+    code, _, err = run("convert", SAMPLE, "-o", "/dev/null", "--to", "json")
+    assert (code, err) == (0, "")
+    _, through_stdout, _ = run("convert", SAMPLE, "-o", "-", "--to", "json")
+    code, through_device, err = run("convert", SAMPLE, "-o", "/dev/stdout", "--to", "json")
+    assert (code, err) == (0, "")
+    assert through_device == through_stdout and through_stdout.startswith(b"{")
+    assert not [name for name in os.listdir("/dev") if ".rotkey-" in name]
+
+
+def test_a_folder_as_output_is_exit_4(tmp_path):
+    code, _, err = run("convert", SAMPLE, "-o", tmp_path, "--to", "json")
+    assert code == 4
+    assert err == f"rotkey: error: cannot write {tmp_path}: is a directory\n"
+
+
+def test_standard_output_that_is_the_input_is_refused(tmp_path):
+    source = tmp_path / "wave.json"
+    shutil.copy(SAMPLE, source)
+    before = source.read_bytes()
+    message = (f"rotkey: error: cannot write standard output: it is the input {source}, which writing in place would "
+               "destroy (give -o FILE instead: files are replaced atomically)\n")
+    for args in (["convert", source, "-o", "-", "--to", "json"],
+                 ["resample", source, "-o", tmp_path / "o.json", "--fps", "10", "--report", "-"],
+                 ["plot", source, "-o", "-"]):
+        for mode in ("ab", "r+b"):
+            code, err = run_redirected(args, source, mode)
+            assert (code, err) == (4, message)
+            assert source.read_bytes() == before
+    assert sorted(os.listdir(tmp_path)) == ["wave.json"]
+    # The same file read from standard input.
+    with open(source, "rb") as stdin, open(source, "ab") as stdout:
+        result = subprocess.run([ROTKEY, "convert", "-", "--from", "json", "-o", "-", "--to", "json"],
+                                stdin=stdin, stdout=stdout, stderr=subprocess.PIPE, timeout=120)
+    assert result.returncode == 4
+    assert "it is the input (standard input)" in result.stderr.decode()
+    assert source.read_bytes() == before
+
+
+def test_writing_over_the_input_by_name_replaces_it_atomically(tmp_path):
+    source = tmp_path / "wave.json"
+    shutil.copy(SAMPLE, source)
+    code, _, err = run("convert", source, "-o", tmp_path / "elsewhere.json", "--rotation", "quaternion")
+    assert code == 0, err
+    code, _, err = run("convert", source, "-o", source, "--rotation", "quaternion")
+    assert code == 0, err
+    assert source.read_bytes() == (tmp_path / "elsewhere.json").read_bytes()
+    assert sorted(os.listdir(tmp_path)) == ["elsewhere.json", "wave.json"]
+
+
+def test_an_output_symlink_is_kept_and_its_target_replaced(tmp_path):
+    target = tmp_path / "real.json"
+    target.write_text("old")
+    link = tmp_path / "link.json"
+    link.symlink_to(target.name)
+    code, _, err = run("convert", SAMPLE, "-o", link, "--rotation", "quaternion")
+    assert code == 0, err
+    assert link.is_symlink()
+    assert target.read_text().startswith("{")
+
+
+def test_resample_writes_neither_output_nor_report_when_one_fails(tmp_path):
+    code, _, err = run("-q", "resample", SAMPLE, "-o", tmp_path / "o.glb", "--fps", "10",
+                       "--report", tmp_path / "missing" / "report.json")
+    assert code == 4
+    assert err == f"rotkey: error: cannot write {tmp_path / 'missing' / 'report.json'}: No such file or directory\n"
+    assert os.listdir(tmp_path) == []
