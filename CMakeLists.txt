@@ -11,6 +11,7 @@ endif()
 option(ROTKEY_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(ROTKEY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROTKEY_TESTS "Build the tests" ON)
+option(ROTKEY_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wshadow)
 if(ROTKEY_WERROR)
@@ -18,6 +19,10 @@ if(ROTKEY_WERROR)
 endif()
 if(ROTKEY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ROTKEY_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -60,6 +65,7 @@ add_library(rotkey_io STATIC
   src/io/gltf_accessor.cpp
   src/io/gltf_references.cpp
   src/io/gltf_read.cpp
+  src/io/gltf_keys.cpp
   src/io/gltf_write.cpp
   src/io/bvh_read.cpp
   src/io/bvh_tracks.cpp
@@ -88,6 +94,9 @@ target_compile_definitions(rotkey PRIVATE ROTKEY_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)
 target_link_libraries(rotkey PRIVATE rotkey_io CLI11::CLI11 Threads::Threads)
 
+if(ROTKEY_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(ROTKEY_TESTS)
   enable_testing()
   add_subdirectory(tests)

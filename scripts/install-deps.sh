@@ -13,7 +13,7 @@ want_tests=false
 packages=(cmake ninja-build g++ pkg-config libtinygltf-dev libglm-dev libcli11-dev
           nlohmann-json3-dev libstb-dev libgtest-dev python3)
 if $want_tests; then
-  packages+=(python3-pip nodejs npm chromium time)
+  packages+=(python3-pip nodejs npm chromium time clang-14 libclang-rt-14-dev)
 fi
 
 missing=()

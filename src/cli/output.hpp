@@ -19,9 +19,11 @@ struct OutputRequest {
   bool embed = false;
 };
 
-// The files a clip becomes in the request's format (a .gltf may bring a .bin). Errors:
-// kInvalidInput for tracks glTF cannot hold (named).
-Result<std::vector<io::OutputFile>> clipFiles(const Clip& clip, const OutputRequest& request, Warnings* warnings);
+// The files a clip becomes in the request's format (a .gltf may bring a .bin). For glTF, `keys`
+// may hold every track's keys encoded already (io::encodeGltfKeys). Errors: kInvalidInput for
+// tracks glTF cannot hold (named).
+Result<std::vector<io::OutputFile>> clipFiles(const Clip& clip, const OutputRequest& request, Warnings* warnings,
+                                              std::vector<io::GltfKeys> keys = {});
 
 // Serialises and writes atomically. Errors: kInvalidInput for tracks glTF cannot hold (named),
 // kOutputFailed when writing fails.

@@ -124,6 +124,10 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
   const bool deferred = input.format == io::Format::kGltf || input.format == io::Format::kGlb;
   std::vector<ResampledTrack> results(tracks.size());
   std::vector<Status> read_errors(tracks.size(), Status::success());
+  // glTF output: each channel is encoded to float32 where it is resampled, and its doubles
+  // dropped, so that the output is never held in double precision all at once.
+  std::vector<io::GltfKeys> encoded(kind == OutputKind::kGltf ? tracks.size() : 0);
+  std::vector<Status> encode_errors(tracks.size(), Status::success());
   std::atomic<size_t> next{0};
   auto work = [&]() {
     for (size_t n = next++; n < tracks.size(); n = next++) {
@@ -133,12 +137,13 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
         if (!read_errors[n].ok()) continue;
       }
       results[n] = resampleTrack(track, grids.at(animationKey(track)), resample_options);
-      // The input's keys are done with: release them so input and output are not both held
-      // (assigning {} would keep the storage).
-      track.times = std::vector<double>();
-      track.rotations = std::vector<Quat>();
-      track.parameters = std::vector<double>();
-      track.values = std::vector<double>();
+      if (!encoded.empty()) {
+        Result<io::GltfKeys> keys = io::encodeGltfKeys(results[n].track);
+        if (keys.ok()) encoded[n] = std::move(keys).value();
+        else encode_errors[n] = keys.status();
+        results[n].track = emptyLike(results[n].track);  // its doubles are done with
+      }
+      track = emptyLike(track);  // the input's keys are done with: input and output are not both held
     }
   };
   const size_t threads = std::min<size_t>(tracks.size(), options.threads > 0 ? static_cast<size_t>(options.threads)
@@ -147,8 +152,10 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
   for (size_t t = 1; t < threads; ++t) workers.emplace_back(work);
   work();
   for (std::thread& worker : workers) worker.join();
-  for (const Status& error : read_errors) {
-    if (!error.ok()) return reportError(input_name, error);  // the first channel's, whatever the threads did
+  for (const std::vector<Status>* errors : {&read_errors, &encode_errors}) {
+    for (const Status& error : *errors) {
+      if (!error.ok()) return reportError(input_name, error);  // the first channel's, whatever the threads did
+    }
   }
 
   Clip output;
@@ -171,7 +178,7 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
 
   OutputRequest request{options.output, output_format.value(), json_output ? nullptr : input.asset.get(), choice.value().json, options.embed};
   Warnings warnings;
-  Result<std::vector<io::OutputFile>> files = clipFiles(output, request, &warnings);
+  Result<std::vector<io::OutputFile>> files = clipFiles(output, request, &warnings, std::move(encoded));
   for (const std::string& warning : warnings) reportWarning(common, options.output, warning);
   if (!files.ok()) return reportError(input_name, files.status());
   // The report is written with the output, so that on any error neither is.

@@ -214,4 +214,28 @@ Result<AccessorValues> readAccessor(const json& document, const std::vector<Byte
   return out;
 }
 
+Status checkAccessorKinds(const json& document) {
+  auto accessors = document.find("accessors");
+  if (accessors == document.end() || !accessors->is_array()) return Status::success();
+  for (size_t n = 0; n < accessors->size(); ++n) {
+    const json& accessor = (*accessors)[n];
+    const std::string where = "accessors[" + std::to_string(n) + "]";
+    if (!accessor.is_object()) return invalidInput(where, "must be an object");
+    const json& component_type = accessor.value("componentType", json());
+    if (!component_type.is_number_integer() || componentSize(component_type.get<int>()) == 0) {
+      return invalidInput(where + ".componentType", "unknown component type " + component_type.dump() +
+                                                        " (glTF has 5120 BYTE to 5126 FLOAT, without 5124)");
+    }
+    const json& type = accessor.value("type", json());
+    if (!type.is_string() || typeComponents(type.get<std::string>()) == 0) {
+      return invalidInput(where + ".type", "unknown accessor type " + type.dump() + " (glTF has SCALAR, VEC2-4, MAT2-4)");
+    }
+    const json& count = accessor.value("count", json());
+    if (!count.is_number_unsigned()) {
+      return invalidInput(where + ".count", "must be a whole number, got " + count.dump());
+    }
+  }
+  return Status::success();
+}
+
 }  // namespace rotkey::io

@@ -42,6 +42,10 @@ Result<AccessorValues> readAccessor(const nlohmann::ordered_json& document, cons
                                     const nlohmann::ordered_json& index, const std::string& where,
                                     const char* type, std::initializer_list<int> allowed_types);
 
+// Checks each accessor's componentType, type and count, which tinygltf refuses without saying
+// which accessor: rotkey's message names it.
+Status checkAccessorKinds(const nlohmann::ordered_json& document);
+
 // "FLOAT", "SHORT", ... for messages.
 const char* componentTypeName(int component_type);
 

@@ -342,6 +342,7 @@ Result<GltfInput> readGltf(Bytes bytes, const GltfReadOptions& options) {
   if (!asset->document.is_object()) return invalidInput("", "not a glTF asset (the JSON is not an object)");
   Status sources = checkBufferSources(asset->document, asset->folder, options.allow_outside_paths, options.max_buffer_bytes);
   if (!sources.ok()) return sources;
+  if (Status accessors = checkAccessorKinds(asset->document); !accessors.ok()) return accessors;
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(keepImageUndecoded, nullptr);

@@ -10,8 +10,6 @@
 #include "gltf_asset.hpp"
 #include "gltf_references.hpp"
 #include "rotkey/io/glb.hpp"
-#include "rotkey/io/xyzw.hpp"
-#include "rotkey/number_format.hpp"
 
 namespace rotkey::io {
 namespace {
@@ -86,8 +84,9 @@ std::string mimeTypeFor(const std::string& path) {
 
 class Writer {
  public:
-  Writer(const Clip& clip, const GltfAsset* base, const GltfWriteOptions& options, Warnings* warnings)
-      : clip_(clip), base_(base), options_(options), warnings_(warnings) {}
+  // `keys`: each track's, encoded already; empty to encode them here.
+  Writer(const Clip& clip, std::vector<GltfKeys> keys, const GltfAsset* base, const GltfWriteOptions& options, Warnings* warnings)
+      : clip_(clip), keys_(std::move(keys)), base_(base), options_(options), warnings_(warnings) {}
 
   Result<std::vector<OutputFile>> write() {
     if (base_ != nullptr) {
@@ -109,6 +108,7 @@ class Writer {
 
  private:
   const Clip& clip_;
+  std::vector<GltfKeys> keys_;
   const GltfAsset* base_;
   const GltfWriteOptions& options_;
   Warnings* warnings_;
@@ -319,15 +319,7 @@ class Writer {
     return accessors_.size() - 1;
   }
 
-  Result<size_t> timesAccessor(const Track& track, std::map<std::vector<float>, size_t>& shared) {
-    std::vector<float> times(track.times.size());
-    for (size_t k = 0; k < times.size(); ++k) {
-      times[k] = static_cast<float>(track.times[k]);
-      if (k > 0 && !(times[k] > times[k - 1])) {
-        return invalidInput("", "\"" + track.target + "\" " + pathName(track.path) + ": times " + formatNumber(track.times[k - 1]) + " and " +
-                                    formatNumber(track.times[k]) + " are the same in glTF's float32");
-      }
-    }
+  size_t timesAccessor(std::vector<float> times, std::map<std::vector<float>, size_t>& shared) {
     auto it = shared.find(times);
     if (it != shared.end()) return it->second;
     const size_t index = addFloatAccessor(times, 1, "SCALAR", true);
@@ -335,30 +327,10 @@ class Writer {
     return index;
   }
 
-  std::vector<float> outputValues(const Track& track) {
-    std::vector<float> out;
-    const bool cubic = track.interpolation == Interpolation::kCubicSpline;
-    if (track.path == Path::kRotation) {
-      out.resize(track.keyCount() * 4 * (cubic ? 3 : 1));
-      float* p = out.data();
-      for (size_t k = 0; k < track.keyCount(); ++k) {
-        if (cubic) {
-          xyzwFromQuat(track.rotation_in_tangents[k], p), p += 4;
-          xyzwFromQuat(track.rotations[k], p), p += 4;
-          xyzwFromQuat(track.rotation_out_tangents[k], p), p += 4;
-        } else {
-          xyzwFromQuat(quatNormalize(track.rotations[k]), p), p += 4;
-        }
-      }
-      return out;
-    }
-    const size_t w = static_cast<size_t>(track.width);
-    for (size_t k = 0; k < track.keyCount(); ++k) {
-      if (cubic) for (size_t c = 0; c < w; ++c) out.push_back(static_cast<float>(track.in_tangents[k * w + c]));
-      for (size_t c = 0; c < w; ++c) out.push_back(static_cast<float>(track.values[k * w + c]));
-      if (cubic) for (size_t c = 0; c < w; ++c) out.push_back(static_cast<float>(track.out_tangents[k * w + c]));
-    }
-    return out;
+  // The keys of track n: given to the writer, or encoded now (one track's at a time).
+  Result<GltfKeys> takeKeys(size_t n) {
+    if (!keys_.empty()) return std::move(keys_[n]);
+    return encodeGltfKeys(clip_.tracks[n]);
   }
 
   Status writeAnimations() {
@@ -371,12 +343,14 @@ class Writer {
         if (interpolation == nullptr) {
           return invalidInput("", std::string("internal: ") + interpolationName(track->interpolation) + " reached the glTF writer");
         }
-        Result<size_t> input = timesAccessor(*track, shared_times);
-        if (!input.ok()) return input.status();
+        Result<GltfKeys> keys = takeKeys(static_cast<size_t>(track - clip_.tracks.data()));
+        if (!keys.ok()) return keys.status();
+        const size_t input = timesAccessor(std::move(keys.value().times), shared_times);
         const char* type = track->path == Path::kRotation ? "VEC4" : (track->path == Path::kWeights ? "SCALAR" : "VEC3");
         const int components = track->path == Path::kRotation ? 4 : (track->path == Path::kWeights ? 1 : 3);
-        const size_t output = addFloatAccessor(outputValues(*track), components, type, false);
-        json sampler = {{"input", input.value()}, {"interpolation", interpolation}, {"output", output}};
+        const size_t output = addFloatAccessor(keys.value().values, components, type, false);
+        keys.value().values = std::vector<float>();  // copied: release it before the next track's
+        json sampler = {{"input", input}, {"interpolation", interpolation}, {"output", output}};
         json channel = {{"sampler", samplers.size()}, {"target", {{"node", track_nodes_[track - clip_.tracks.data()]}, {"path", pathName(track->path)}}}};
         if (a.source != nullptr && track->source_animation == a.source_index && track->source_channel >= 0) {
           copyExtras((*a.source)["channels"][track->source_channel], channel);
@@ -458,9 +432,12 @@ class Writer {
   // base asset's buffers can contribute, plus alignment.
   size_t binarySizeBound() const {
     size_t size = 0;
-    for (const Track& t : clip_.tracks) {
-      size += 4 * t.times.size() + 16 * (t.rotations.size() + t.rotation_in_tangents.size() + t.rotation_out_tangents.size()) +
-              4 * (t.values.size() + t.in_tangents.size() + t.out_tangents.size()) + 8;
+    for (const GltfKeys& k : keys_) size += 4 * (k.times.size() + k.values.size()) + 8;
+    if (keys_.empty()) {
+      for (const Track& t : clip_.tracks) {
+        size += 4 * t.times.size() + 16 * (t.rotations.size() + t.rotation_in_tangents.size() + t.rotation_out_tangents.size()) +
+                4 * (t.values.size() + t.in_tangents.size() + t.out_tangents.size()) + 8;
+      }
     }
     if (base_ != nullptr) {
       for (const Bytes& buffer : base_->buffers) size += buffer.size() + 4;
@@ -490,7 +467,13 @@ class Writer {
 
 Result<std::vector<OutputFile>> writeGltf(const Clip& clip, const GltfAsset* base, const GltfWriteOptions& options,
                                           Warnings* warnings) {
-  return Writer(clip, base, options, warnings).write();
+  return Writer(clip, {}, base, options, warnings).write();
+}
+
+Result<std::vector<OutputFile>> writeGltf(const Clip& clip, std::vector<GltfKeys> keys, const GltfAsset* base,
+                                          const GltfWriteOptions& options, Warnings* warnings) {
+  if (keys.size() != clip.tracks.size()) return Status{Code::kUsage, "", "internal: writeGltf got keys for " + std::to_string(keys.size()) + " of " + std::to_string(clip.tracks.size()) + " tracks"};
+  return Writer(clip, std::move(keys), base, options, warnings).write();
 }
 
 Status bindTracksToNodes(Clip& clip, const GltfAsset& asset) {

@@ -64,6 +64,21 @@ struct GltfWriteOptions {
 Result<std::vector<OutputFile>> writeGltf(const Clip& clip, const GltfAsset* base,
                                           const GltfWriteOptions& options, Warnings* warnings);
 
+// A track's keys as glTF stores them: float32 times, and float32 values (x, y, z, w per rotation
+// key; for CUBICSPLINE in-tangent, value, out-tangent per key). This is the per-track part of
+// writing, so a caller with many tracks can do it in parallel, and drop the double-precision
+// keys as it goes. Errors: two times that float32 cannot tell apart.
+struct GltfKeys {
+  std::vector<float> times;
+  std::vector<float> values;
+};
+Result<GltfKeys> encodeGltfKeys(const Track& track);
+
+// writeGltf for tracks whose keys are encoded already: keys[n] are those of clip.tracks[n] (whose
+// own key vectors may then be empty). Each is released once copied into the output.
+Result<std::vector<OutputFile>> writeGltf(const Clip& clip, std::vector<GltfKeys> keys, const GltfAsset* base,
+                                          const GltfWriteOptions& options, Warnings* warnings);
+
 // For --into: gives every track whose target is a name the index of the node with that name.
 // Errors: targets that name no node (all listed), names shared by several nodes.
 Status bindTracksToNodes(Clip& clip, const GltfAsset& asset);

@@ -1,0 +1,6 @@
+# libFuzzer targets (clang only): scripts/fuzz.sh builds and runs them.
+foreach(target IN ITEMS fuzz_json_keyframes fuzz_gltf fuzz_bvh)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE rotkey_io)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
