@@ -34,7 +34,7 @@ std::string displayName(const std::string& path);
 struct LoadedInput {
   io::Format format;
   Clip clip;
-  std::shared_ptr<const io::GltfAsset> asset;
+  std::shared_ptr<io::GltfAsset> asset;
   Warnings warnings;
 };
 struct LoadOptions {

@@ -93,7 +93,7 @@ int runConvert(const ConvertOptions& options, const CommonOptions& common) {
     output.tracks.push_back(std::move(expressed.track));
   }
 
-  OutputRequest request{options.output, output_format.value(), json_output ? nullptr : input.asset.get(),
+  OutputRequest request{options.output, output_format.value(), json_output ? nullptr : input.asset,
                         choice.value().json, options.embed};
   Warnings warnings;
   Status written = writeClip(output, request, &warnings);

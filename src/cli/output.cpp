@@ -2,15 +2,15 @@
 
 namespace rotkey::cli {
 
-Result<std::vector<io::OutputFile>> clipFiles(const Clip& clip, const OutputRequest& request, Warnings* warnings,
+Result<std::vector<io::OutputFile>> clipFiles(const Clip& clip, OutputRequest request, Warnings* warnings,
                                               std::vector<io::GltfKeys> keys) {
   if (request.format == io::Format::kJson) {
     return std::vector<io::OutputFile>{{request.path, io::writeKeyframesJson(clip, request.json)}};
   }
   if (request.format == io::Format::kBvh) return Status{Code::kUsage, "", "rotkey reads BVH but does not write it"};
   io::GltfWriteOptions options{request.path, request.format == io::Format::kGlb, request.embed};
-  if (!keys.empty()) return io::writeGltf(clip, std::move(keys), request.asset, options, warnings);
-  return io::writeGltf(clip, request.asset, options, warnings);
+  if (!keys.empty()) return io::writeGltf(clip, std::move(keys), std::move(request.asset), options, warnings);
+  return io::writeGltf(clip, request.asset.get(), options, warnings);
 }
 
 Status writeClip(const Clip& clip, const OutputRequest& request, Warnings* warnings) {

@@ -14,15 +14,16 @@ namespace rotkey::cli {
 struct OutputRequest {
   std::string path;  // "-" for standard output
   io::Format format;
-  const io::GltfAsset* asset = nullptr;  // glTF output: the asset to write the tracks into
+  std::shared_ptr<io::GltfAsset> asset;  // glTF output: the asset to write the tracks into
   io::JsonWriteOptions json;
   bool embed = false;
 };
 
 // The files a clip becomes in the request's format (a .gltf may bring a .bin). For glTF, `keys`
-// may hold every track's keys encoded already (io::encodeGltfKeys). Errors: kInvalidInput for
+// may hold every track's keys encoded already (io::encodeGltfKeys); the writer then takes the
+// request's asset, releasing its buffers early if it is the only owner left. Errors: kInvalidInput for
 // tracks glTF cannot hold (named).
-Result<std::vector<io::OutputFile>> clipFiles(const Clip& clip, const OutputRequest& request, Warnings* warnings,
+Result<std::vector<io::OutputFile>> clipFiles(const Clip& clip, OutputRequest request, Warnings* warnings,
                                               std::vector<io::GltfKeys> keys = {});
 
 // Serialises and writes atomically. Errors: kInvalidInput for tracks glTF cannot hold (named),

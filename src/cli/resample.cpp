@@ -176,9 +176,10 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
     reports.push_back({&track, std::move(resampled.report)});
   }
 
-  OutputRequest request{options.output, output_format.value(), json_output ? nullptr : input.asset.get(), choice.value().json, options.embed};
+  OutputRequest request{options.output, output_format.value(), json_output ? nullptr : std::move(input.asset),
+                        choice.value().json, options.embed};  // moved: the writer may release the input's buffers
   Warnings warnings;
-  Result<std::vector<io::OutputFile>> files = clipFiles(output, request, &warnings, std::move(encoded));
+  Result<std::vector<io::OutputFile>> files = clipFiles(output, std::move(request), &warnings, std::move(encoded));
   for (const std::string& warning : warnings) reportWarning(common, options.output, warning);
   if (!files.ok()) return reportError(input_name, files.status());
   // The report is written with the output, so that on any error neither is.

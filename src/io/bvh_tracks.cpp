@@ -82,7 +82,7 @@ Clip tracksFromBvh(const BvhClip& clip, double scale) {
   return out;
 }
 
-std::shared_ptr<const GltfAsset> bvhSkeleton(const BvhClip& clip, double scale) {
+std::shared_ptr<GltfAsset> bvhSkeleton(const BvhClip& clip, double scale) {
   auto asset = std::make_shared<GltfAsset>();
   json nodes = json::array();
   json roots = json::array();

@@ -85,8 +85,10 @@ std::string mimeTypeFor(const std::string& path) {
 class Writer {
  public:
   // `keys`: each track's, encoded already; empty to encode them here.
-  Writer(const Clip& clip, std::vector<GltfKeys> keys, const GltfAsset* base, const GltfWriteOptions& options, Warnings* warnings)
-      : clip_(clip), keys_(std::move(keys)), base_(base), options_(options), warnings_(warnings) {}
+  // `owned_base`: `base` when the writer shares its ownership and may release its buffers.
+  Writer(const Clip& clip, std::vector<GltfKeys> keys, const GltfAsset* base, std::shared_ptr<GltfAsset> owned_base,
+         const GltfWriteOptions& options, Warnings* warnings)
+      : clip_(clip), keys_(std::move(keys)), base_(base), owned_base_(std::move(owned_base)), options_(options), warnings_(warnings) {}
 
   Result<std::vector<OutputFile>> write() {
     if (base_ != nullptr) {
@@ -100,6 +102,8 @@ class Writer {
     if (Status s = groupAnimations(); !s.ok()) return s;
     if (base_ != nullptr) {
       if (Status s = keepNonAnimationData(); !s.ok()) return s;
+      // What the output keeps of the input's buffers is copied; nobody else needs the rest.
+      if (owned_base_ != nullptr && owned_base_.use_count() == 1) owned_base_->buffers = std::vector<Bytes>();
     }
     if (Status s = writeAnimations(); !s.ok()) return s;
     finishBuffers();
@@ -110,6 +114,7 @@ class Writer {
   const Clip& clip_;
   std::vector<GltfKeys> keys_;
   const GltfAsset* base_;
+  std::shared_ptr<GltfAsset> owned_base_;
   const GltfWriteOptions& options_;
   Warnings* warnings_;
   json document_;
@@ -467,13 +472,14 @@ class Writer {
 
 Result<std::vector<OutputFile>> writeGltf(const Clip& clip, const GltfAsset* base, const GltfWriteOptions& options,
                                           Warnings* warnings) {
-  return Writer(clip, {}, base, options, warnings).write();
+  return Writer(clip, {}, base, nullptr, options, warnings).write();
 }
 
-Result<std::vector<OutputFile>> writeGltf(const Clip& clip, std::vector<GltfKeys> keys, const GltfAsset* base,
+Result<std::vector<OutputFile>> writeGltf(const Clip& clip, std::vector<GltfKeys> keys, std::shared_ptr<GltfAsset> base,
                                           const GltfWriteOptions& options, Warnings* warnings) {
   if (keys.size() != clip.tracks.size()) return Status{Code::kUsage, "", "internal: writeGltf got keys for " + std::to_string(keys.size()) + " of " + std::to_string(clip.tracks.size()) + " tracks"};
-  return Writer(clip, std::move(keys), base, options, warnings).write();
+  const GltfAsset* raw = base.get();
+  return Writer(clip, std::move(keys), raw, std::move(base), options, warnings).write();
 }
 
 Status bindTracksToNodes(Clip& clip, const GltfAsset& asset) {

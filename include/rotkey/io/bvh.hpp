@@ -54,6 +54,6 @@ Clip tracksFromBvh(const BvhClip& clip, double scale);
 
 // A glTF asset with the skeleton: one node per joint and End Site, named after them, children
 // in hierarchy order, rest translations from OFFSET × scale, and a scene holding the root.
-std::shared_ptr<const GltfAsset> bvhSkeleton(const BvhClip& clip, double scale);
+std::shared_ptr<GltfAsset> bvhSkeleton(const BvhClip& clip, double scale);
 
 }  // namespace rotkey::io

@@ -38,7 +38,7 @@ struct GltfReadOptions {
 
 struct GltfInput {
   Clip clip;  // one track per channel, in animation and channel order
-  std::shared_ptr<const GltfAsset> asset;
+  std::shared_ptr<GltfAsset> asset;
   Warnings warnings;
 };
 
@@ -75,8 +75,10 @@ struct GltfKeys {
 Result<GltfKeys> encodeGltfKeys(const Track& track);
 
 // writeGltf for tracks whose keys are encoded already: keys[n] are those of clip.tracks[n] (whose
-// own key vectors may then be empty). Each is released once copied into the output.
-Result<std::vector<OutputFile>> writeGltf(const Clip& clip, std::vector<GltfKeys> keys, const GltfAsset* base,
+// own key vectors may then be empty). Each is released once copied into the output. When the
+// writer is `base`'s only owner, it also releases the asset's buffers once it has copied what
+// the output keeps of them: then input and output are not both held in full.
+Result<std::vector<OutputFile>> writeGltf(const Clip& clip, std::vector<GltfKeys> keys, std::shared_ptr<GltfAsset> base,
                                           const GltfWriteOptions& options, Warnings* warnings);
 
 // For --into: gives every track whose target is a name the index of the node with that name.
