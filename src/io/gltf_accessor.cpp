@@ -159,9 +159,18 @@ Result<AccessorValues> readAccessor(const json& document, const std::vector<Byte
     }
     out.values.resize(out.count * out.components);
     const unsigned char* base = bytes.value() + offset;
-    for (size_t k = 0; k < out.count; ++k) {
-      for (int c = 0; c < out.components; ++c) {
-        out.values[k * out.components + c] = decode(base + k * stride + c * csize, out.component_type, out.normalized);
+    if (out.component_type == kFloat) {
+      // Most files' case, and millions of numbers: no per-number dispatch.
+      for (size_t k = 0; k < out.count; ++k) {
+        float element_values[16];
+        std::memcpy(element_values, base + k * stride, sizeof(float) * out.components);
+        for (int c = 0; c < out.components; ++c) out.values[k * out.components + c] = element_values[c];
+      }
+    } else {
+      for (size_t k = 0; k < out.count; ++k) {
+        for (int c = 0; c < out.components; ++c) {
+          out.values[k * out.components + c] = decode(base + k * stride + c * csize, out.component_type, out.normalized);
+        }
       }
     }
   } else if (sparse) {
