@@ -5,7 +5,9 @@ namespace rotkey::cli {
 Result<std::vector<io::OutputFile>> clipFiles(const Clip& clip, OutputRequest request, Warnings* warnings,
                                               std::vector<io::GltfKeys> keys) {
   if (request.format == io::Format::kJson) {
-    return std::vector<io::OutputFile>{{request.path, io::writeKeyframesJson(clip, request.json)}};
+    std::vector<io::OutputFile> files;  // moved in: a braced list would copy the text
+    files.push_back({request.path, io::writeKeyframesJson(clip, request.json)});
+    return files;
   }
   if (request.format == io::Format::kBvh) return Status{Code::kUsage, "", "rotkey reads BVH but does not write it"};
   io::GltfWriteOptions options{request.path, request.format == io::Format::kGlb, request.embed};

@@ -1,6 +1,7 @@
 #include "rotkey/reduce.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "rotkey/interpolate.hpp"
@@ -22,6 +23,21 @@ struct Chord {
   double t0, inverse_span;
   Vec3 velocity;
 };
+
+// |a − b|² with b's sign matched to a, for unit quaternions 4·sin²(θ/4) where θ is the angle
+// between the rotations: it grows with θ, is exact for small angles (no 1 − cos cancellation)
+// and needs no transcendental, so chords are compared by it and converted once at the end.
+double chordSquared(const Quat& a, const Quat& b) {
+  const double dw = a.w - b.w, dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  const double sw = a.w + b.w, sx = a.x + b.x, sy = a.y + b.y, sz = a.z + b.z;
+  return std::min(dw * dw + dx * dx + dy * dy + dz * dz, sw * sw + sx * sx + sy * sy + sz * sz);
+}
+
+double angleFromChordSquared(double chord_squared) { return 4 * std::asin(std::min(1.0, std::sqrt(chord_squared) / 2)); }
+
+double chordSquaredFromAngle(double angle) {
+  return angle >= kPi ? std::numeric_limits<double>::infinity() : 4 * std::sin(angle / 4) * std::sin(angle / 4);
+}
 
 class Reducer {
  public:
@@ -95,15 +111,16 @@ double chordError(const KeySequence& keys, const CheckPoints& checks, size_t i, 
   // A chord of nearly 180° is one whose direction players may disagree about: never keep one.
   if (angularDistance(keys.values[i], keys.values[j]) > kMaxSlerpSegmentRad) return std::numeric_limits<double>::infinity();
   const Chord chord(keys.values[i], keys.values[j], keys.times[i], keys.times[j]);
+  const double stop = chordSquaredFromAngle(stop_above);
   double worst = 0;
   for (size_t k = i; k < j; ++k) {
-    if (k > i) worst = std::max(worst, angularDistance(chord.at(keys.times[k]), keys.values[k]));
+    if (k > i) worst = std::max(worst, chordSquared(chord.at(keys.times[k]), keys.values[k]));
     for (size_t c = checks.begin[k]; c < checks.begin[k + 1]; ++c) {
-      worst = std::max(worst, angularDistance(chord.at(checks.times[c]), checks.values[c]));
+      worst = std::max(worst, chordSquared(chord.at(checks.times[c]), checks.values[c]));
     }
-    if (worst > stop_above) return worst;
+    if (worst > stop) break;
   }
-  return worst;
+  return angleFromChordSquared(worst);
 }
 
 std::vector<size_t> reduceKeys(const KeySequence& keys, const CheckPoints& checks, double tolerance_rad) {

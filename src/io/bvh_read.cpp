@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -34,6 +35,7 @@ class Lexer {
   }
   size_t line() const { return line_; }
   size_t tokenLine() const { return token_line_; }
+  size_t bytesLeft() const { return text_.size() - std::min(pos_, text_.size()); }
 
  private:
   void skipSpace(bool across_lines) {
@@ -228,7 +230,7 @@ class Parser {
     const size_t width = clip_.channel_count;
     // Reserve only what the text could hold (each number takes at least 2 characters), so a
     // lying header cannot make us allocate.
-    if (width > 0 && declared * width < 1e9) clip_.motion.reserve(static_cast<size_t>(declared) * width);
+    if (width > 0) clip_.motion.reserve(static_cast<size_t>(std::min<double>(declared * static_cast<double>(width), lexer_.bytesLeft() / 2.0)));
     size_t frames = 0;
     while (!lexer_.atEnd()) {
       const size_t line = lexer_.line();

@@ -1,6 +1,7 @@
 #include "rotkey/io/file.hpp"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -67,7 +68,11 @@ Result<Storage> readInputAs(const std::string& path) {
   if (fd < 0) return invalidInput("", std::string("cannot open: ") + std::strerror(errno));
   Storage bytes;
   // One read of the whole file into storage of its size (+1 to see the end without growing).
-  if (S_ISREG(info.st_mode)) bytes.resize(static_cast<size_t>(info.st_size) + 1);
+  if (S_ISREG(info.st_mode)) {
+    bytes.reserve(static_cast<size_t>(info.st_size) + 1);
+    adviseHugePages(bytes.data(), bytes.capacity());
+    bytes.resize(static_cast<size_t>(info.st_size) + 1);
+  }
   const bool ok = readAll(fd, bytes);
   const int saved = errno;
   ::close(fd);
@@ -138,6 +143,13 @@ bool identifyInput(const std::string& path, struct stat* info) {
 }
 
 }  // namespace
+
+void adviseHugePages(void* data, size_t size) {
+  constexpr uintptr_t kHugePage = uintptr_t(2) << 20;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kHugePage - 1) & ~(kHugePage - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + size) & ~(kHugePage - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
 
 Result<std::string> readInput(const std::string& path) { return readInputAs<std::string>(path); }
 

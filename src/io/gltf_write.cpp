@@ -33,7 +33,10 @@ class BinaryBuilder {
   std::string& bytes() { return bytes_; }
   // Room for what will be appended: growing by doubling would briefly hold old and new.
   // Reserved pages that stay unused are never touched, so an overestimate costs nothing.
-  void reserve(size_t size) { bytes_.reserve(size); }
+  void reserve(size_t size) {
+    bytes_.reserve(size);
+    adviseHugePages(bytes_.data(), bytes_.capacity());
+  }
 
  private:
   void align() { bytes_.append((4 - bytes_.size() % 4) % 4, '\0'); }
@@ -456,8 +459,11 @@ class Writer {
 
   std::vector<OutputFile> files() {
     std::string& bin = binary_.bytes();  // padded by finishBuffers
-    if (options_.binary) return {{options_.output_path, makeGlbHead(document_.dump(), bin.size()), std::move(bin)}};
-    std::vector<OutputFile> out;
+    std::vector<OutputFile> out;  // filled by moving: a braced list would copy the binary
+    if (options_.binary) {
+      out.push_back({options_.output_path, makeGlbHead(document_.dump(), bin.size()), std::move(bin)});
+      return out;
+    }
     const bool separate_bin = !bin.empty() && !options_.embed && options_.output_path != "-";
     if (separate_bin) {
       const std::filesystem::path path = std::filesystem::path(options_.output_path).parent_path() / binName();

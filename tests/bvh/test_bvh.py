@@ -4,6 +4,8 @@ non-root joints, short clips, frame-count mismatches and bad input by message.""
 import glob
 import json
 import os
+import resource
+import subprocess
 import sys
 
 import numpy as np
@@ -12,7 +14,7 @@ from scipy.spatial.transform import Rotation
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from gltf_oracle import Asset, sample  # noqa: E402
-from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, run, validate  # noqa: E402
+from rotkey_test_support import ROTKEY, SOURCE_DIR, assert_no_new_errors, run, validate  # noqa: E402
 
 CLIPS = sorted(glob.glob(os.path.join(SOURCE_DIR, "tests", "data", "bvh", "**", "*.bvh"), recursive=True))
 
@@ -226,3 +228,17 @@ def test_mocap_resamples_and_reduces(tmp_path):
     rotations = [c for c in report if c["path"] == "rotation"]
     assert all(c["max_error_deg"] <= 0.5 for c in rotations)
     assert sum(c["keys_out"] for c in rotations) < sum(c["keys_in"] for c in rotations) / 4
+
+
+def test_a_lying_frame_count_allocates_nothing_for_it(tmp_path):
+    """Frames: 300,000,000 over one frame line: what is reserved is bounded by the text, so
+    rotkey runs within 1 GiB of address space (it once reserved 7 GB for the claim)."""
+    if b"__asan_init" in open(ROTKEY, "rb").read():
+        pytest.skip("AddressSanitizer reserves terabytes of address space")
+    clip = tmp_path / "lying.bvh"
+    clip.write_text("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+                    "  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\nMOTION\nFrames: 300000000\nFrame Time: 0.01\n0 10 0\n")
+    limit = lambda: resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))
+    result = subprocess.run([ROTKEY, "convert", clip, "-o", tmp_path / "o.glb"], capture_output=True, timeout=60, preexec_fn=limit)
+    assert result.returncode == 0, result.stderr
+    assert b"the header says Frames: 300000000 but the file has 1 frame lines" in result.stderr
