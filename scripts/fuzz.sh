@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of fuzz/ with clang into build-fuzz/ and runs each for SECONDS
-# (default 20), starting from the files of tests/data (the hostile corpus and its valid twins,
+# (default 15), starting from the files of tests/data (the hostile corpus and its valid twins,
 # real assets and clips). Any crash, sanitizer report, leak, hang (10 s on one input) or
 # allocation past 2 GiB fails, with the input saved in build-fuzz/crashes/. What the fuzzers
 # learn stays in build-fuzz/corpus/ for the next run. Skipped when clang is not installed.
 #   scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${1:-20}
+seconds=${1:-15}
 cxx=$(command -v clang++-14 || command -v clang++ || true)
 if [[ -z $cxx ]]; then
   echo "fuzz: clang++ is not installed; skipped"
@@ -15,7 +15,7 @@ if [[ -z $cxx ]]; then
 fi
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" -DROTKEY_FUZZ=ON \
   -DROTKEY_TESTS=OFF -DROTKEY_WERROR=ON -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g" >/dev/null
-cmake --build build-fuzz --target fuzz_json_keyframes fuzz_gltf fuzz_bvh -- -j"$(nproc)" | grep -v -e "^\[" -e "no work to do" || true
+cmake --build build-fuzz --target fuzz_json_keyframes fuzz_resample fuzz_gltf fuzz_bvh -- -j"$(nproc)" | grep -v -e "^\[" -e "no work to do" || true
 
 fuzz() {
   local target=$1
@@ -36,5 +36,6 @@ fuzz() {
 }
 
 fuzz fuzz_json_keyframes tests/data/bad/json samples
+fuzz fuzz_resample tests/data/bad/json samples
 fuzz fuzz_gltf tests/data/bad/gltf tests/data/bad/glb tests/data/gltf
 fuzz fuzz_bvh tests/data/bad/bvh tests/data/bvh

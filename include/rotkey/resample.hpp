@@ -14,9 +14,15 @@ namespace rotkey {
 
 // t_k = first + k / fps from the integer k, in double, through `last`, which is always the
 // final time (a grid point closer than kGridMergeSeconds before it is replaced by it, so no two
-// output times collapse into one float32). Preconditions: fps > 0, last >= first.
+// output times collapse into one float32). Preconditions: fps > 0, last >= first, and
+// uniformGridSize(first, last, fps) <= kMaxGridTimes.
 constexpr double kGridMergeSeconds = 1e-6;
 std::vector<double> uniformGrid(double first, double last, double fps);
+
+// How many times uniformGrid makes at most (as a double: a hostile clip of 10^300 seconds must
+// not overflow it); callers refuse more than kMaxGridTimes, which is 1 GiB of float32 rotations.
+constexpr double kMaxGridTimes = double(size_t(1) << 26);
+double uniformGridSize(double first, double last, double fps);
 
 // How to fill between the input keys. kOwn: what the track itself means (its interpolation);
 // kSource: linear in the track's own representation (per-angle for Euler keys).

@@ -99,7 +99,14 @@ int runDiff(const DiffOptions& options, const CommonOptions& common) {
       only_a.push_back(&t);
       only_b.push_back(it->second);
     } else {
-      diffs.push_back(compare(t, *it->second, options.fps));
+      const Track& other = *it->second;
+      const double first = std::min(t.times.front(), other.times.front()), last = std::max(t.times.back(), other.times.back());
+      if (uniformGridSize(first, last, options.fps) > kMaxGridTimes) {
+        return reportError("", {Code::kUnmet, "", trackName(t) + ": comparing from " + formatNumberShort(first) + " to " + formatNumberShort(last) +
+                                                      " s at " + formatNumberShort(options.fps) + " fps is more than the " +
+                                                      std::to_string(static_cast<size_t>(kMaxGridTimes)) + " times rotkey samples (lower --fps)"});
+      }
+      diffs.push_back(compare(t, other, options.fps));
     }
     in_b.erase(it);
   }

@@ -8,6 +8,7 @@
 #include "number_list.hpp"
 #include "output.hpp"
 #include "report.hpp"
+#include "rotkey/number_format.hpp"
 #include "rotation_options.hpp"
 #include "rotkey/express.hpp"
 #include "rotkey/resample.hpp"
@@ -97,7 +98,9 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
   LoadedInput& input = loaded.value();
 
   std::map<std::string, std::pair<double, double>> spans;
+  std::map<std::string, std::string> names;  // for messages
   for (const Track& t : input.clip.tracks) {
+    names.emplace(animationKey(t), t.animation.empty() ? std::string("the clip") : "animation \"" + t.animation + "\"");
     auto [it, inserted] = spans.emplace(animationKey(t), std::make_pair(t.times.front(), t.times.back()));
     if (!inserted) {
       it->second.first = std::min(it->second.first, t.times.front());
@@ -106,6 +109,13 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
   }
   std::map<std::string, std::vector<double>> grids;
   for (const auto& [key, span] : spans) {
+    const double size = explicit_times.empty() ? uniformGridSize(span.first, span.second, options.fps) : 0;
+    if (size > kMaxGridTimes) {
+      return reportError(input_name, {Code::kUnmet, "", names[key] + " from " +
+                                                            formatNumberShort(span.first) + " to " + formatNumberShort(span.second) + " s at " +
+                                                            formatNumberShort(options.fps) + " fps is " + formatNumberShort(size) +
+                                                            " times, more than the " + std::to_string(static_cast<size_t>(kMaxGridTimes)) + " rotkey samples (lower --fps)"});
+    }
     grids[key] = explicit_times.empty() ? uniformGrid(span.first, span.second, options.fps) : explicit_times;
   }
 

@@ -214,6 +214,8 @@ void roundToFloat32(std::vector<double>& times) {
   for (double& t : times) t = static_cast<float>(t);
 }
 
+double uniformGridSize(double first, double last, double fps) { return std::floor((last - first) * fps + 1e-9) + 2; }
+
 std::vector<double> uniformGrid(double first, double last, double fps) {
   std::vector<double> grid;
   const double span = (last - first) * fps;

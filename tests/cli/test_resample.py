@@ -235,3 +235,20 @@ def test_bad_options_are_usage_errors(tmp_path, args, message):
     assert code == 1, err
     assert err.startswith(message), err
     assert not (tmp_path / "o.glb").exists()
+
+
+def test_a_grid_too_large_to_hold_is_refused_before_any_allocation(tmp_path):
+    """Two keys 10^9 s apart at 60 fps would be 6·10^10 output keys: exit 3, not a crash."""
+    source = write_json(tmp_path / "long.json", {"version": 1, "tracks": [
+        {"target": "A", "rotation": "quaternion", "times": [0, 1e9], "values": [[0, 0, 0, 1], [0, 0.6, 0, 0.8]]}]})
+    code, stdout, err = run("resample", source, "-o", tmp_path / "o.glb", "--fps", "60")
+    assert code == 3
+    assert err == (f"rotkey: error: {source}: the clip from 0 to 1e+09 s at 60 fps is 6e+10 times, "
+                   "more than the 67108864 rotkey samples (lower --fps)\n")
+    assert stdout == b"" and os.listdir(tmp_path) == ["long.json"]
+    code, _, err = run("diff", source, source, "--fps", "60")
+    assert code == 3
+    assert err == ('rotkey: error: "A" rotation: comparing from 0 to 1e+09 s at 60 fps is more than the '
+                   "67108864 times rotkey samples (lower --fps)\n")
+    code, _, err = run("-q", "resample", source, "-o", tmp_path / "o.glb", "--fps", "0.00001")
+    assert (code, err) == (0, "")
