@@ -43,6 +43,8 @@ class RotationCurve {
   // +inf where none is known cheaply (squad). A Bézier segment turns no more than its control
   // polygon (each de Casteljau step shortens it, by the triangle inequality on the sphere).
   double segmentTurnBound(size_t k) const;
+  // locate(track().times, t), quick when t moves forward from one call to the next.
+  SegmentPosition locate(double t) const { return rotkey::locate(track_.times, t, &locate_hint_); }
   // How many keys had to be negated to make signs continuous.
   int signFlips() const { return sign_flips_; }
 
@@ -54,6 +56,7 @@ class RotationCurve {
   std::vector<Quat> second_;   // Bézier b_i
   int sign_flips_ = 0;
   mutable size_t hint_ = 0;    // segment of the last sample (a curve is used by one thread)
+  mutable size_t locate_hint_ = 0;  // the same for locate()
 };
 
 // The value of a translation, scale or weights track at t, track.width numbers.

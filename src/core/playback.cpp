@@ -69,7 +69,7 @@ double RotationCurve::segmentTurnBound(size_t k) const {
 }
 
 Quat RotationCurve::at(double t) const {
-  const SegmentPosition p = locate(track_.times, t, &hint_);
+  const SegmentPosition p = rotkey::locate(track_.times, t, &hint_);
   return atSegment(p.segment, p.u);
 }
 

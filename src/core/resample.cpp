@@ -45,11 +45,27 @@ bool isSlerpChain(const RotationCurve& curve) {
          (curve.interpolation() == Interpolation::kLinear && curve.track().parameters.empty());
 }
 
+// std::upper_bound and std::lower_bound over the curve's key times, from its locate hint: the
+// grid walks forward, so these are a step or two instead of a search of all keys.
+size_t firstKeyAfter(const RotationCurve& curve, double x) {
+  const std::vector<double>& keys = curve.track().times;
+  if (keys.empty() || x < keys.front()) return 0;
+  return std::min(keys.size(), curve.locate(x).segment + 1);
+}
+
+size_t firstKeyFrom(const RotationCurve& curve, double x) {
+  const std::vector<double>& keys = curve.track().times;
+  if (keys.empty() || x <= keys.front()) return 0;
+  if (x > keys.back()) return keys.size();
+  const size_t k = curve.locate(x).segment;
+  return keys[k] == x ? k : k + 1;
+}
+
 // The input keys strictly inside (t0, t1), not counting those that snap to either end.
 std::pair<std::vector<double>::const_iterator, std::vector<double>::const_iterator> keysInside(const RotationCurve& curve, double t0, double t1) {
   const std::vector<double>& keys = curve.track().times;
-  const auto first = std::upper_bound(keys.begin(), keys.end(), t0 + keySnapSeconds(t0));
-  return {first, std::max(first, std::lower_bound(keys.begin(), keys.end(), t1 - keySnapSeconds(t1)))};
+  const auto first = keys.begin() + static_cast<std::ptrdiff_t>(firstKeyAfter(curve, t0 + keySnapSeconds(t0)));
+  return {first, std::max(first, keys.begin() + static_cast<std::ptrdiff_t>(firstKeyFrom(curve, t1 - keySnapSeconds(t1))))};
 }
 
 double arcLength(const RotationCurve& curve, double t0, double t1) {
@@ -87,8 +103,7 @@ bool turnsTooFar(const RotationCurve& curve, double t0, double t1) {
     bound += angularDistanceUpperBound(previous, curve.at(t1));
     if (bound < kMaxSlerpSegmentRad) return false;
   } else {
-    const std::vector<double>& times = curve.track().times;
-    const SegmentPosition first = locate(times, t0), last = locate(times, t1);
+    const SegmentPosition first = curve.locate(t0), last = curve.locate(t1);
     double bound = 0;
     for (size_t k = first.segment; k <= last.segment && bound < kMaxSlerpSegmentRad; ++k) {
       if (k == last.segment && last.u == 0 && k > first.segment) break;  // t1 is key k: segment k is not entered
@@ -134,8 +149,12 @@ double snapToKey(const std::vector<double>& keys, double t) {
   return it != keys.end() && std::fabs(*it - t) <= keySnapSeconds(t) ? *it : t;
 }
 
-// The intended curve at a grid time.
-Quat sampleGrid(const RotationCurve& curve, double t) { return curve.at(snapToKey(curve.track().times, t)); }
+// The intended curve at a grid time (snapToKey, from the curve's locate hint).
+Quat sampleGrid(const RotationCurve& curve, double t) {
+  const std::vector<double>& keys = curve.track().times;
+  const size_t k = firstKeyFrom(curve, t - keySnapSeconds(t));
+  return curve.at(k < keys.size() && std::fabs(keys[k] - t) <= keySnapSeconds(t) ? keys[k] : t);
+}
 
 // Appends keys for (t0, t1], halving where `needs_split` says so.
 template <typename NeedsSplit>

@@ -339,7 +339,10 @@ Result<GltfInput> readGltf(Bytes bytes, const GltfReadOptions& options) {
     const std::string where = parse_error != nullptr ? lineAndColumn(json_text, parse_error->byte == 0 ? 0 : parse_error->byte - 1) : "";
     return invalidInput(where, "not valid glTF JSON: " + reason);
   }
-  if (!asset->document.is_object()) return invalidInput("", "not a glTF asset (the JSON is not an object)");
+  if (!asset->document.is_object()) {
+    const std::string kind = asset->document.is_array() ? "an array" : std::string("a ") + asset->document.type_name();
+    return invalidInput("/", "not a glTF asset (the JSON is " + kind + ", not an object)");
+  }
   Status sources = checkBufferSources(asset->document, asset->folder, options.allow_outside_paths, options.max_buffer_bytes);
   if (!sources.ok()) return sources;
   if (Status accessors = checkAccessorKinds(asset->document); !accessors.ok()) return accessors;

@@ -439,7 +439,7 @@ Result<Clip> readKeyframesJson(const std::string& text, Warnings* warnings) {
     // keep the reason, give the place in our own words.
     const size_t colon = what.find(": ", what.find("column"));
     const std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
-    if (text.find_first_not_of(" \t\r\n") == std::string::npos) return invalidInput("", "empty file, expected a JSON object");
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos) return invalidInput("line 1", "the file is empty, expected a JSON object");
     return invalidInput(lineAndColumn(text, e.byte == 0 ? 0 : e.byte - 1), "not valid JSON: " + reason);
   } catch (const json::exception& e) {
     // Number overflow ("1e999") carries no position; find the literal it quotes.

@@ -188,7 +188,7 @@ def test_not_json_and_not_an_object(tmp_path):
     assert err.startswith(f"rotkey: error: {source}: line 3, column 1: not valid glTF JSON: syntax error"), err
     source.write_text("[]")
     code, _, err = run("convert", source, "-o", tmp_path / "o.glb")
-    assert err == f"rotkey: error: {source}: not a glTF asset (the JSON is not an object)\n"
+    assert err == f"rotkey: error: {source}: /: not a glTF asset (the JSON is an array, not an object)\n"
 
 
 def test_buffers_beyond_the_limit_are_refused_and_the_limit_can_be_raised(tmp_path):

@@ -75,7 +75,7 @@ struct BadCase {
 
 TEST(JsonRead, RejectsBadInputNamingThePlace) {
   const std::vector<BadCase> cases = {
-      {"", "", "empty file, expected a JSON object"},
+      {"", "line 1", "the file is empty, expected a JSON object"},
       {"{\"version\": 1,", "line 1, column 15", "not valid JSON: syntax error while parsing object key - unexpected end of input; expected string literal"},
       {"[1, 2]", "/", "expected a JSON object with \"version\" and \"tracks\", got an array"},
       {R"({"tracks": []})", "/", "missing \"version\" (this reader understands version 1)"},

@@ -37,7 +37,7 @@ def keyframes(**track):
 
 
 GOOD = keyframes()
-emit("json/empty.json", "", GOOD, "empty file, expected a JSON object")
+emit("json/empty.json", "", GOOD, "line 1: the file is empty, expected a JSON object")
 emit("json/not_json.json", "version: 1\ntracks: []\n", GOOD, "line 1, column 1: not valid JSON: syntax error while parsing value - invalid literal; last read: 'v'")
 emit("json/top_level_array.json", "[" + GOOD + "]", GOOD, "/: expected a JSON object with \"version\" and \"tracks\", got an array")
 emit("json/top_level_number.json", "1", GOOD, "/: expected a JSON object with \"version\" and \"tracks\", got a number")
@@ -180,7 +180,8 @@ emit("gltf/time_nan.gltf", gltf(uri="data:application/octet-stream;base64," + ba
 emit("gltf/data_uri_longer.gltf", gltf(uri="data:application/octet-stream;base64," + base64.b64encode(BINARY + bytes(8)).decode()), GLTF, "buffers[0].uri: holds 68 bytes, byteLength says 60")
 emit("gltf/data_uri_not_base64.gltf", gltf(uri="data:application/octet-stream," + "A" * 80), GLTF, "buffers[0].uri: data: URI \"data:application/octet-stream,\" is not one rotkey reads (data:application/octet-stream;base64, or data:application/gltf-buffer;base64,)")
 emit("gltf/byte_length_negative.gltf", gltf(lambda d: d["buffers"][0].update(byteLength=-60)), GLTF, "buffers[0].byteLength: must be a whole number of bytes, got -60")
-emit("gltf/not_an_object.gltf", "[]", GLTF, "not a glTF asset (the JSON is not an object)")
+emit("gltf/not_an_object.gltf", "[]", GLTF, "/: not a glTF asset (the JSON is an array, not an object)")
+emit("gltf/a_number.gltf", "42", GLTF, "/: not a glTF asset (the JSON is a number, not an object)")
 emit("gltf/not_json.gltf", "glTF\x02\x00\x00\x00", GLTF, "line 1, column 1: not valid glTF JSON: syntax error while parsing value - invalid literal; last read: 'g'")
 with open(os.path.join(HERE, "gltf", "twins", "buffer.bin"), "wb") as f:
     f.write(BINARY)
