@@ -4,40 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "rotkey/chord.hpp"
 #include "rotkey/interpolate.hpp"
 #include "rotkey/refine.hpp"
 
 namespace rotkey {
 namespace {
-
-// Slerp from a to b (b sign-matched) as a·exp(u·log(a⁻¹b)): one log per chord, one exp per
-// point, instead of a full slerp per point.
-struct Chord {
-  Chord(const Quat& a, const Quat& b, double time0, double time1)
-      : start(a), t0(time0), inverse_span(1.0 / (time1 - time0)) {
-    const Quat bb = quatDot(a, b) < 0 ? -b : b;
-    velocity = quatLog(quatMultiply(quatConjugate(a), bb));
-  }
-  Quat at(double t) const { return quatMultiply(start, quatExp(velocity * ((t - t0) * inverse_span))); }
-  Quat start;
-  double t0, inverse_span;
-  Vec3 velocity;
-};
-
-// |a − b|² with b's sign matched to a, for unit quaternions 4·sin²(θ/4) where θ is the angle
-// between the rotations: it grows with θ, is exact for small angles (no 1 − cos cancellation)
-// and needs no transcendental, so chords are compared by it and converted once at the end.
-double chordSquared(const Quat& a, const Quat& b) {
-  const double dw = a.w - b.w, dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
-  const double sw = a.w + b.w, sx = a.x + b.x, sy = a.y + b.y, sz = a.z + b.z;
-  return std::min(dw * dw + dx * dx + dy * dy + dz * dz, sw * sw + sx * sx + sy * sy + sz * sz);
-}
-
-double angleFromChordSquared(double chord_squared) { return 4 * std::asin(std::min(1.0, std::sqrt(chord_squared) / 2)); }
-
-double chordSquaredFromAngle(double angle) {
-  return angle >= kPi ? std::numeric_limits<double>::infinity() : 4 * std::sin(angle / 4) * std::sin(angle / 4);
-}
 
 class Reducer {
  public:

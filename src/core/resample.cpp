@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rotkey/chord.hpp"
 #include "rotkey/key_snap.hpp"
 #include "rotkey/number_format.hpp"
 #include "rotkey/reduce.hpp"
@@ -261,6 +262,17 @@ ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid
   warnAboutInput(track, options.method, report);
 
   const bool step = curve.interpolation() == Interpolation::kStep;
+  // The check points of the intervals the tolerance refinement accepted, in order: these
+  // intervals are output segments, and the measurement below needs the same points again.
+  struct Accepted {
+    struct Interval {
+      double t0, t1;
+      size_t begin;
+    };
+    std::vector<Interval> intervals;
+    std::vector<double> times;
+    std::vector<Quat> values;
+  } accepted;
   KeySequence dense;
   dense.times.reserve(grid.size());
   dense.values.reserve(grid.size());
@@ -276,13 +288,23 @@ ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid
     // keys would be played the other way round, so such segments are split; with a tolerance,
     // so are segments whose chord strays from the curve at a check point.
     const auto too_wide = [&](double t0, double t1) { return turnsTooFar(curve, t0, t1); };
+    const double limit = options.tolerance_rad ? chordSquaredFromAngle(*options.tolerance_rad * kToleranceMargin) : 0;
     const auto too_far = [&](double t0, double t1) {
       if (too_wide(t0, t1)) return true;
       if (!options.tolerance_rad) return false;
-      const Quat q0 = curve.at(t0), q1 = curve.at(t1);
+      const Chord chord(curve.at(t0), curve.at(t1), t0, t1);
+      const size_t begin = accepted.times.size();
       for (double t : checkTimes(curve, t0, t1)) {
-        if (angularDistance(slerp(q0, q1, (t - t0) / (t1 - t0)), curve.at(t)) > *options.tolerance_rad * kToleranceMargin) return true;
+        const Quat value = curve.at(t);
+        if (chordSquared(chord.at(t), value) > limit) {
+          accepted.times.resize(begin);
+          accepted.values.resize(begin);
+          return true;
+        }
+        accepted.times.push_back(t);
+        accepted.values.push_back(value);
       }
+      accepted.intervals.push_back({t0, t1, begin});
       return false;
     };
     if (!options.tolerance_rad && isSlerpChain(curve)) {
@@ -310,9 +332,18 @@ ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid
 
   const bool measuring = options.measure || options.tolerance_rad.has_value();
   CheckPoints checks;
+  size_t next_accepted = 0;
   for (size_t k = 0; measuring && k < dense.times.size(); ++k) {
     checks.begin.push_back(checks.times.size());
     if (k + 1 == dense.times.size()) break;
+    if (next_accepted < accepted.intervals.size() && accepted.intervals[next_accepted].t0 == dense.times[k] &&
+        accepted.intervals[next_accepted].t1 == dense.times[k + 1]) {
+      const size_t begin = accepted.intervals[next_accepted].begin;
+      const size_t end = ++next_accepted < accepted.intervals.size() ? accepted.intervals[next_accepted].begin : accepted.times.size();
+      checks.times.insert(checks.times.end(), accepted.times.begin() + static_cast<std::ptrdiff_t>(begin), accepted.times.begin() + static_cast<std::ptrdiff_t>(end));
+      checks.values.insert(checks.values.end(), accepted.values.begin() + static_cast<std::ptrdiff_t>(begin), accepted.values.begin() + static_cast<std::ptrdiff_t>(end));
+      continue;
+    }
     for (double t : checkTimes(curve, dense.times[k], dense.times[k + 1])) {
       checks.times.push_back(t);
       checks.values.push_back(curve.at(t));

@@ -1,0 +1,30 @@
+// The slerp between two keys as a great circle, for testing it against many points of a curve:
+// the reduction's and the tolerance refinement's inner loops. Set up once per pair of keys, a
+// point costs one sincos and a few multiply-adds, and a distance no transcendental at all.
+#pragma once
+
+#include "rotkey/quat.hpp"
+
+namespace rotkey {
+
+// Slerp from a (at time t0) to b (at t1, sign-matched to a) as a·cos x + p·sin x, with p the
+// unit quaternion perpendicular to a in their plane and x from 0 to the angle between them.
+class Chord {
+ public:
+  Chord(const Quat& a, const Quat& b, double t0, double t1);
+  Quat at(double t) const;
+
+ private:
+  Quat start_, perpendicular_;
+  double angle_, t0_, inverse_span_;
+};
+
+// |a − b|² with b's sign matched to a: for unit quaternions 4·sin²(θ/4), θ the angle between
+// the rotations. It grows with θ and is exact for small angles (no 1 − cos cancellation), so
+// chords are compared by it and converted to an angle once at the end.
+double chordSquared(const Quat& a, const Quat& b);
+double angleFromChordSquared(double chord_squared);
+// The chordSquared of angle θ (infinite from π on, beyond any chordSquared).
+double chordSquaredFromAngle(double angle);
+
+}  // namespace rotkey
