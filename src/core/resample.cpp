@@ -46,6 +46,29 @@ bool isSlerpChain(const RotationCurve& curve) {
          (curve.interpolation() == Interpolation::kLinear && curve.track().parameters.empty());
 }
 
+// What glTF LINEAR playback of a track shows at increasing times (RotationCurve's slerp, to
+// rounding): one great circle per segment, set up when a time first falls in it.
+class SlerpPlayback {
+ public:
+  explicit SlerpPlayback(const Track& track) : times_(track.times), keys_(track.rotations) {}
+  Quat at(double t) {
+    const SegmentPosition p = locate(times_, t, &hint_);
+    if (p.u == 0.0 || p.segment + 1 >= keys_.size()) return keys_[p.segment];
+    if (!chord_ || chord_segment_ != p.segment) {
+      chord_.emplace(keys_[p.segment], keys_[p.segment + 1], times_[p.segment], times_[p.segment + 1]);
+      chord_segment_ = p.segment;
+    }
+    return chord_->at(t);
+  }
+
+ private:
+  const std::vector<double>& times_;
+  const std::vector<Quat>& keys_;
+  size_t hint_ = 0;
+  std::optional<Chord> chord_;
+  size_t chord_segment_ = 0;
+};
+
 // std::upper_bound and std::lower_bound over the curve's key times, from its locate hint: the
 // grid walks forward, so these are a step or two instead of a search of all keys.
 size_t firstKeyAfter(const RotationCurve& curve, double x) {
@@ -380,10 +403,12 @@ ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid
   result.times = std::move(keys.times);
   result.rotations = std::move(keys.values);
   const RotationCurve played(result);
+  SlerpPlayback played_slerp(result);
+  const bool slerp_played = result.interpolation == Interpolation::kSlerp;
   double sum = 0;
   size_t count = 0;
   auto measure = [&](double t, const Quat& intended_value) {
-    const double e = angularDistance(played.at(t), intended_value);
+    const double e = angleFromChordSquared(chordSquared(slerp_played ? played_slerp.at(t) : played.at(t), intended_value));
     report.max_error_rad = std::max(report.max_error_rad, e);
     sum += e * e;
     ++count;
