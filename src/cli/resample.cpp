@@ -138,6 +138,15 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
   // dropped, so that the output is never held in double precision all at once.
   std::vector<io::GltfKeys> encoded(kind == OutputKind::kGltf ? tracks.size() : 0);
   std::vector<Status> encode_errors(tracks.size(), Status::success());
+  // Each grid in float32 once: the channels that keep it exactly share it, and one accessor.
+  std::map<std::string, io::SharedGltfTimes> shared_times;
+  if (!encoded.empty()) {
+    for (const auto& [key, grid] : grids) {
+      Result<std::shared_ptr<const std::vector<float>>> floats = io::encodeGltfTimes(grid, names[key]);
+      if (!floats.ok()) return reportError(input_name, floats.status());
+      shared_times[key] = {grid, std::move(floats).value()};
+    }
+  }
   std::atomic<size_t> next{0};
   auto work = [&]() {
     for (size_t n = next++; n < tracks.size(); n = next++) {
@@ -148,7 +157,7 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
       }
       results[n] = resampleTrack(track, grids.at(animationKey(track)), resample_options);
       if (!encoded.empty()) {
-        Result<io::GltfKeys> keys = io::encodeGltfKeys(results[n].track);
+        Result<io::GltfKeys> keys = io::encodeGltfKeys(results[n].track, &shared_times.at(animationKey(track)));
         if (keys.ok()) encoded[n] = std::move(keys).value();
         else encode_errors[n] = keys.status();
         results[n].track = emptyLike(results[n].track);  // its doubles are done with

@@ -4,15 +4,27 @@
 
 namespace rotkey::io {
 
-Result<GltfKeys> encodeGltfKeys(const Track& track) {
-  GltfKeys keys;
-  keys.times.resize(track.times.size());
-  for (size_t k = 0; k < keys.times.size(); ++k) {
-    keys.times[k] = static_cast<float>(track.times[k]);
-    if (k > 0 && !(keys.times[k] > keys.times[k - 1])) {
-      return invalidInput("", "\"" + track.target + "\" " + pathName(track.path) + ": times " + formatNumber(track.times[k - 1]) + " and " +
-                                  formatNumber(track.times[k]) + " are the same in glTF's float32");
+Result<std::shared_ptr<const std::vector<float>>> encodeGltfTimes(const std::vector<double>& seconds, const std::string& name) {
+  auto floats = std::make_shared<std::vector<float>>(seconds.size());
+  std::vector<float>& times = *floats;
+  for (size_t k = 0; k < times.size(); ++k) {
+    times[k] = static_cast<float>(seconds[k]);
+    if (k > 0 && !(times[k] > times[k - 1])) {
+      return invalidInput("", name + ": times " + formatNumber(seconds[k - 1]) + " and " + formatNumber(seconds[k]) +
+                                  " are the same in glTF's float32");
     }
+  }
+  return std::shared_ptr<const std::vector<float>>(std::move(floats));
+}
+
+Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared) {
+  GltfKeys keys;
+  if (shared != nullptr && track.times == shared->seconds) {
+    keys.times = shared->floats;
+  } else {
+    Result<std::shared_ptr<const std::vector<float>>> times = encodeGltfTimes(track.times, "\"" + track.target + "\" " + pathName(track.path));
+    if (!times.ok()) return times.status();
+    keys.times = std::move(times).value();
   }
   const bool cubic = track.interpolation == Interpolation::kCubicSpline;
   if (track.path == Path::kRotation) {

@@ -327,13 +327,20 @@ class Writer {
     return accessors_.size() - 1;
   }
 
-  size_t timesAccessor(std::vector<float> times, std::map<std::vector<float>, size_t>& shared) {
-    auto it = shared.find(times);
-    if (it != shared.end()) return it->second;
-    const size_t index = addFloatAccessor(times, 1, "SCALAR", true);
-    shared.emplace(std::move(times), index);
+  // One accessor for each distinct list of times: found by the shared list's address first,
+  // which spares comparing a long grid once per channel.
+  size_t timesAccessor(const std::shared_ptr<const std::vector<float>>& times) {
+    if (auto it = times_by_address_.find(times.get()); it != times_by_address_.end()) return it->second;
+    auto it = times_by_value_.find(*times);
+    const size_t index = it != times_by_value_.end() ? it->second : addFloatAccessor(*times, 1, "SCALAR", true);
+    if (it == times_by_value_.end()) times_by_value_.emplace(*times, index);
+    times_by_address_.emplace(times.get(), index);
+    times_held_.push_back(times);  // its address stays its own while it is a key
     return index;
   }
+  std::map<const std::vector<float>*, size_t> times_by_address_;
+  std::map<std::vector<float>, size_t> times_by_value_;
+  std::vector<std::shared_ptr<const std::vector<float>>> times_held_;
 
   // The keys of track n: given to the writer, or encoded now (one track's at a time).
   Result<GltfKeys> takeKeys(size_t n) {
@@ -343,7 +350,6 @@ class Writer {
 
   Status writeAnimations() {
     json animations = json::array();
-    std::map<std::vector<float>, size_t> shared_times;
     for (const AnimationOut& a : animations_) {
       json channels = json::array(), samplers = json::array();
       for (const Track* track : a.tracks) {
@@ -353,7 +359,7 @@ class Writer {
         }
         Result<GltfKeys> keys = takeKeys(static_cast<size_t>(track - clip_.tracks.data()));
         if (!keys.ok()) return keys.status();
-        const size_t input = timesAccessor(std::move(keys.value().times), shared_times);
+        const size_t input = timesAccessor(keys.value().times);
         const char* type = track->path == Path::kRotation ? "VEC4" : (track->path == Path::kWeights ? "SCALAR" : "VEC3");
         const int components = track->path == Path::kRotation ? 4 : (track->path == Path::kWeights ? 1 : 3);
         const size_t output = addFloatAccessor(keys.value().values, components, type, false);
@@ -440,7 +446,7 @@ class Writer {
   // base asset's buffers can contribute, plus alignment.
   size_t binarySizeBound() const {
     size_t size = 0;
-    for (const GltfKeys& k : keys_) size += 4 * (k.times.size() + k.values.size()) + 8;
+    for (const GltfKeys& k : keys_) size += 4 * (k.times->size() + k.values.size()) + 8;
     if (keys_.empty()) {
       for (const Track& t : clip_.tracks) {
         size += 4 * t.times.size() + 16 * (t.rotations.size() + t.rotation_in_tangents.size() + t.rotation_out_tangents.size()) +

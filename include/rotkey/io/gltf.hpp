@@ -68,11 +68,21 @@ Result<std::vector<OutputFile>> writeGltf(const Clip& clip, const GltfAsset* bas
 // key; for CUBICSPLINE in-tangent, value, out-tangent per key). This is the per-track part of
 // writing, so a caller with many tracks can do it in parallel, and drop the double-precision
 // keys as it goes. Errors: two times that float32 cannot tell apart.
+// Tracks whose keys come at the same times (an animation's resampling grid) share them, and so
+// one glTF accessor.
 struct GltfKeys {
-  std::vector<float> times;
+  std::shared_ptr<const std::vector<float>> times;
   std::vector<float> values;
 };
-Result<GltfKeys> encodeGltfKeys(const Track& track);
+// Times several tracks have, encoded once: `seconds` and their float32 values.
+struct SharedGltfTimes {
+  std::vector<double> seconds;
+  std::shared_ptr<const std::vector<float>> floats;
+};
+// `shared`: times to take instead of encoding the track's own when they are the same.
+Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared = nullptr);
+// The float32 times of `seconds` for the track named `name`. Errors: two times float32 merges.
+Result<std::shared_ptr<const std::vector<float>>> encodeGltfTimes(const std::vector<double>& seconds, const std::string& name);
 
 // writeGltf for tracks whose keys are encoded already: keys[n] are those of clip.tracks[n] (whose
 // own key vectors may then be empty). Each is released once copied into the output. When the
