@@ -168,16 +168,20 @@ std::vector<double> checkTimes(const RotationCurve& curve, double t0, double t1)
 
 Quat matchSign(const Quat& previous, const Quat& q) { return quatDot(previous, q) < 0 ? -q : q; }
 
-double snapToKey(const std::vector<double>& keys, double t) {
-  auto it = std::lower_bound(keys.begin(), keys.end(), t - keySnapSeconds(t));
-  return it != keys.end() && std::fabs(*it - t) <= keySnapSeconds(t) ? *it : t;
+// A time within keySnapSeconds of an input key is that key's time. `first` is the index of the
+// first key at or after t − keySnapSeconds(t), however the caller found it.
+double snapToKey(const std::vector<double>& keys, size_t first, double t) {
+  return first < keys.size() && std::fabs(keys[first] - t) <= keySnapSeconds(t) ? keys[first] : t;
 }
 
-// The intended curve at a grid time (snapToKey, from the curve's locate hint).
+double snapToKey(const std::vector<double>& keys, double t) {
+  const auto first = std::lower_bound(keys.begin(), keys.end(), t - keySnapSeconds(t));
+  return snapToKey(keys, static_cast<size_t>(first - keys.begin()), t);
+}
+
+// The intended curve at a grid time, its key found from the curve's locate hint.
 Quat sampleGrid(const RotationCurve& curve, double t) {
-  const std::vector<double>& keys = curve.track().times;
-  const size_t k = firstKeyFrom(curve, t - keySnapSeconds(t));
-  return curve.at(k < keys.size() && std::fabs(keys[k] - t) <= keySnapSeconds(t) ? keys[k] : t);
+  return curve.at(snapToKey(curve.track().times, firstKeyFrom(curve, t - keySnapSeconds(t)), t));
 }
 
 // Appends keys for (t0, t1], halving where `needs_split` says so.
