@@ -242,3 +242,4 @@ def test_a_lying_frame_count_allocates_nothing_for_it(tmp_path):
     result = subprocess.run([ROTKEY, "convert", clip, "-o", tmp_path / "o.glb"], capture_output=True, timeout=60, preexec_fn=limit)
     assert result.returncode == 0, result.stderr
     assert b"the header says Frames: 300000000 but the file has 1 frame lines" in result.stderr
+    assert_no_new_errors(validate(tmp_path / "o.glb")[str(tmp_path / "o.glb")])

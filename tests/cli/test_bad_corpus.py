@@ -7,7 +7,7 @@ import os
 
 import pytest
 
-from rotkey_test_support import SOURCE_DIR, run
+from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, run, validate
 
 CORPUS = os.path.join(SOURCE_DIR, "tests", "data", "bad")
 CASES = json.load(open(os.path.join(CORPUS, "cases.json")))
@@ -41,3 +41,22 @@ def test_valid_twin_is_accepted(tmp_path, case):
     for command in commands(twin, tmp_path):
         code, _, err = run("-q", *command)
         assert (code, err) == (0, ""), command
+
+
+def test_what_the_twins_become_passes_the_validator(tmp_path):
+    """Every GLB written from a twin, by convert and by resample, checked in one validator run
+    (errors a glTF twin itself has are allowed, none new)."""
+    outputs, inputs = {}, {}
+    for n, case in enumerate(CASES):
+        twin = os.path.join(CORPUS, case["twin"])
+        for command in ("convert", "resample"):
+            out = tmp_path / f"{n}-{command}.glb"
+            extra = ["--fps", "30"] if command == "resample" else []
+            code, _, err = run("-q", command, twin, "-o", out, *extra)
+            assert (code, err) == (0, ""), (twin, command)
+            outputs[str(out)] = twin
+        if twin.endswith((".gltf", ".glb")):
+            inputs[twin] = True
+    reports = validate(*outputs, *inputs)
+    for out, twin in outputs.items():
+        assert_no_new_errors(reports[out], reports.get(twin))

@@ -252,3 +252,4 @@ def test_a_grid_too_large_to_hold_is_refused_before_any_allocation(tmp_path):
                    "67108864 times rotkey samples (lower --fps)\n")
     code, _, err = run("-q", "resample", source, "-o", tmp_path / "o.glb", "--fps", "0.00001")
     assert (code, err) == (0, "")
+    assert_no_new_errors(validate(tmp_path / "o.glb")[str(tmp_path / "o.glb")])
