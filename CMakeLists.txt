@@ -49,6 +49,7 @@ add_library(rotkey_core STATIC
   src/core/representation.cpp
   src/core/interpolate.cpp
   src/core/slerp_chain.cpp
+  src/core/slerp_weight.cpp
   src/core/chord.cpp
   src/core/track.cpp
   src/core/playback.cpp

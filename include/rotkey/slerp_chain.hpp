@@ -1,8 +1,7 @@
 // A chain of slerp segments through sign-continuous keys, sampled at increasing times in one
 // pass: the hot loop of resampling, where most grid times fall in the segment of the last one
-// or the next. Each sampled segment's relative rotation a⁻¹b is split once into axis and
-// half-angle, so a sample costs one sincos and one product instead of slerp's log, exp and
-// normalisations; the results agree with slerp() to rounding.
+// or the next. A segment costs one dot product and a square root (for the turn bound), a
+// sample the series of slerpWeight; the results agree with slerp() to rounding.
 #pragma once
 
 #include <cstddef>
@@ -21,9 +20,8 @@ class SlerpChain {
   // The chain at t, for t not below the previous call's (outside the keys: the end keys).
   Quat at(double t);
   // An upper bound of the angle the chain turns between the previous call's time and the
-  // last one's (0 after the first call): each segment's angle θ = 2·atan2(s, w) of its
-  // relative rotation is bounded by π·s, which is within 24% of θ up to 90° and costs no
-  // arctangent for the segments that no sample falls in.
+  // last one's (0 after the first call): each segment's angle θ = 2φ, φ its half-angle, is
+  // bounded by π·sin φ, which is within 24% of θ up to 90° and costs no arctangent.
   double turnBound() const { return turn_bound_; }
 
  private:
@@ -32,9 +30,8 @@ class SlerpChain {
   const std::vector<double>& times_;
   const std::vector<Quat>& keys_;
   size_t segment_ = 0;
-  Quat relative_;          // keys[segment]⁻¹ · keys[segment + 1]
-  double sine_ = 0;        // |vector part of relative_| = sin(half-angle)
-  double half_angle_ = -1; // atan2(sine_, relative_.w), computed when first needed
+  double cos_ = 1;         // keys[segment] · keys[segment + 1]: cos of the half-angle between them
+  double sine_ = 0;        // sin of that half-angle
   double start_bound_ = 0; // bound of the chain's angle from key 0 to key segment_
   double previous_bound_ = 0;
   double turn_bound_ = 0;

@@ -2,11 +2,17 @@
 
 #include <cmath>
 
+#include "rotkey/slerp_weight.hpp"
+
 namespace rotkey {
 
 Quat slerp(const Quat& a, const Quat& b, double u) {
-  const Quat bb = quatDot(a, b) < 0 ? -b : b;
-  // a⁻¹b is the relative rotation; its power by u via log/exp stays accurate for tiny angles
+  const double dot = quatDot(a, b);
+  const Quat bb = dot < 0 ? -b : b;
+  const double c = std::fabs(dot);
+  // Keys up to 120° apart, the common case: the weighted sum, with no trigonometry.
+  if (c >= kSlerpWeightMinCos && u >= 0 && u <= 1) return quatNormalize(a * slerpWeight(c, 1 - u) + bb * slerpWeight(c, u));
+  // Farther, or extrapolating: a⁻¹b is the relative rotation; its power by u via log/exp stays accurate for tiny angles
   // (quatExp's series) and at 180° (quatLog's atan2).
   const Quat relative = quatMultiply(quatConjugate(a), bb);
   return quatNormalize(quatMultiply(a, quatPow(relative, u)));

@@ -1,8 +1,11 @@
 #include "rotkey/slerp_chain.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "rotkey/interpolate.hpp"
 #include "rotkey/key_snap.hpp"
+#include "rotkey/slerp_weight.hpp"
 
 namespace rotkey {
 
@@ -13,14 +16,14 @@ SlerpChain::SlerpChain(const std::vector<double>& times, const std::vector<Quat>
 
 void SlerpChain::enter(size_t segment) {
   segment_ = segment;
-  half_angle_ = -1;
   if (segment + 1 >= keys_.size()) {
-    relative_ = Quat(1, 0, 0, 0);
+    cos_ = 1;
     sine_ = 0;
     return;
   }
-  relative_ = quatMultiply(quatConjugate(keys_[segment]), keys_[segment + 1]);
-  sine_ = std::sqrt(relative_.x * relative_.x + relative_.y * relative_.y + relative_.z * relative_.z);
+  // For unit keys a⁻¹b = [a·b, v] with |v|² = 1 − (a·b)²: its half-angle without the product.
+  cos_ = std::min(1.0, quatDot(keys_[segment], keys_[segment + 1]));
+  sine_ = std::sqrt((1 - cos_) * (1 + cos_));
 }
 
 Quat SlerpChain::at(double t) {
@@ -40,12 +43,10 @@ Quat SlerpChain::at(double t) {
   started_ = true;
 
   const Quat& a = keys_[segment_];
-  if (u == 0 || sine_ == 0) return a;
-  if (half_angle_ < 0) half_angle_ = std::atan2(sine_, relative_.w);
-  const double angle = u * half_angle_;
-  const double scale = std::sin(angle) / sine_;
-  const Quat power(std::cos(angle), relative_.x * scale, relative_.y * scale, relative_.z * scale);
-  return quatNormalize(quatMultiply(a, power));
+  if (u == 0) return a;
+  const Quat& b = keys_[segment_ + 1];
+  if (cos_ >= kSlerpWeightMinCos) return quatNormalize(a * slerpWeight(cos_, 1 - u) + b * slerpWeight(cos_, u));
+  return slerp(a, b, u);
 }
 
 }  // namespace rotkey
