@@ -55,7 +55,7 @@ Result<size_t> maxBufferBytes() {
 Result<LoadedInput> loadInput(const std::string& path, const LoadOptions& options) {
   Result<io::Format> format = io::resolveFormat(path, options.from, "--from");
   if (!format.ok()) return format.status();
-  LoadedInput input{format.value(), {}, nullptr, {}};
+  LoadedInput input{format.value(), {}, nullptr, {}, {}};
   if (format.value() == io::Format::kGltf || format.value() == io::Format::kGlb) {
     Result<size_t> max_buffer_bytes = maxBufferBytes();
     if (!max_buffer_bytes.ok()) return max_buffer_bytes.status();
@@ -68,6 +68,7 @@ Result<LoadedInput> loadInput(const std::string& path, const LoadOptions& option
     input.clip = std::move(gltf.value().clip);
     input.asset = std::move(gltf.value().asset);
     input.warnings = std::move(gltf.value().warnings);
+    input.time_spans = std::move(gltf.value().time_spans);
     return input;
   }
   Result<std::string> bytes = io::readInput(path);

@@ -36,13 +36,14 @@ struct LoadedInput {
   Clip clip;
   std::shared_ptr<io::GltfAsset> asset;
   Warnings warnings;
+  std::vector<std::pair<double, double>> time_spans;  // defer_gltf_values: see io::GltfInput
 };
 struct LoadOptions {
   std::string from;                  // --from, for standard input
   bool allow_outside_paths = false;  // --allow-outside-paths
   double bvh_scale = 1.0;            // --scale: BVH units to output units
   bool strict = false;               // --strict: refuse BVH frame counts that disagree
-  // glTF input: tracks come with times only; io::readDeferredValues reads the rest.
+  // glTF input: tracks come without keys (time_spans has their ends); io::readDeferredKeys reads them.
   bool defer_gltf_values = false;
 };
 Result<LoadedInput> loadInput(const std::string& path, const LoadOptions& options);

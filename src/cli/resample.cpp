@@ -91,7 +91,7 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
   Status spared = io::checkStandardOutputIsNotAnInput({options.input}, {options.output, options.report});
   if (!spared.ok()) return reportError("", spared);
   const std::string input_name = displayName(options.input);
-  // glTF values are read channel by channel below, so that all of them are never decoded at once.
+  // glTF keys are read channel by channel below, so that all of them are never decoded at once.
   Result<LoadedInput> loaded = loadInput(options.input, {options.from, options.allow_outside_paths, options.scale, options.strict, true});
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : input_name, loaded.status());
   for (const std::string& warning : loaded.value().warnings) reportWarning(common, input_name, warning);
@@ -99,12 +99,15 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
 
   std::map<std::string, std::pair<double, double>> spans;
   std::map<std::string, std::string> names;  // for messages
-  for (const Track& t : input.clip.tracks) {
+  const bool deferred = input.format == io::Format::kGltf || input.format == io::Format::kGlb;
+  for (size_t n = 0; n < input.clip.tracks.size(); ++n) {
+    const Track& t = input.clip.tracks[n];
     names.emplace(animationKey(t), t.animation.empty() ? std::string("the clip") : "animation \"" + t.animation + "\"");
-    auto [it, inserted] = spans.emplace(animationKey(t), std::make_pair(t.times.front(), t.times.back()));
+    const std::pair<double, double> span = deferred ? input.time_spans[n] : std::make_pair(t.times.front(), t.times.back());
+    auto [it, inserted] = spans.emplace(animationKey(t), span);
     if (!inserted) {
-      it->second.first = std::min(it->second.first, t.times.front());
-      it->second.second = std::max(it->second.second, t.times.back());
+      it->second.first = std::min(it->second.first, span.first);
+      it->second.second = std::max(it->second.second, span.second);
     }
   }
   std::map<std::string, std::vector<double>> grids;
@@ -131,7 +134,6 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
   // Channels are independent: workers take them in turn, results land by index, so the output
   // does not depend on the number of threads.
   std::vector<Track>& tracks = input.clip.tracks;
-  const bool deferred = input.format == io::Format::kGltf || input.format == io::Format::kGlb;
   std::vector<ResampledTrack> results(tracks.size());
   std::vector<Status> read_errors(tracks.size(), Status::success());
   // glTF output: each channel is encoded to float32 where it is resampled, and its doubles
@@ -152,7 +154,7 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
     for (size_t n = next++; n < tracks.size(); n = next++) {
       Track& track = tracks[n];
       if (deferred) {
-        read_errors[n] = io::readDeferredValues(*input.asset, track);
+        read_errors[n] = io::readDeferredKeys(*input.asset, track);
         if (!read_errors[n].ok()) continue;
       }
       results[n] = resampleTrack(track, grids.at(animationKey(track)), resample_options);

@@ -103,8 +103,10 @@ Result<Target> resolveTarget(const std::string& path) {
   return Target{true, error ? path : real.string()};
 }
 
-// Writes a temporary file beside `target` holding the whole output, flushed to disk; returns
-// its name.
+// Writes a temporary file beside `target` holding the whole output; returns its name. It is
+// not fsync'd: as compilers and gltfpack do, rotkey leaves flushing to the system (for an
+// 80 MB output the wait was as long as the resample). The rename still shows readers the old
+// file or the whole new one, never a part.
 Result<std::string> writeTemporary(const std::string& target, const OutputFile& file) {
   const std::filesystem::path final_path(target);
   const std::filesystem::path folder = final_path.has_parent_path() ? final_path.parent_path() : ".";
@@ -115,7 +117,7 @@ Result<std::string> writeTemporary(const std::string& target, const OutputFile& 
   const mode_t mask = ::umask(0);
   ::umask(mask);
   ::fchmod(fd, 0666 & ~mask);
-  const bool written = writeAll(fd, file.bytes) && writeAll(fd, file.tail) && ::fsync(fd) == 0;
+  const bool written = writeAll(fd, file.bytes) && writeAll(fd, file.tail);
   const int saved = errno;
   if (::close(fd) != 0 || !written) {
     const int reason = written ? errno : saved;

@@ -157,10 +157,14 @@ Result<AccessorValues> readAccessor(const json& document, const std::vector<Byte
       return invalidInput(where, name + " needs " + std::to_string(offset + (count - 1) * stride + element) + " bytes of bufferView " +
                                      std::to_string(view_index) + ", which has " + std::to_string(length));
     }
-    out.values.resize(out.count * out.components);
     const unsigned char* base = bytes.value() + offset;
+    if (out.component_type == kFloat && !sparse) {
+      out.floats = base;
+      out.stride = stride;
+      return out;
+    }
+    out.values.resize(out.count * out.components);
     if (out.component_type == kFloat) {
-      // Most files' case, and millions of numbers: no per-number dispatch.
       for (size_t k = 0; k < out.count; ++k) {
         float element_values[16];
         std::memcpy(element_values, base + k * stride, sizeof(float) * out.components);

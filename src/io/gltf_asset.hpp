@@ -1,6 +1,7 @@
 // Inside src/io: what a read glTF asset keeps for writing it back.
 #pragma once
 
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -25,14 +26,36 @@ struct GltfAsset {
   std::vector<PassThrough> pass_through;
 };
 
-// Decoded accessor contents: count elements of `components` numbers each, as doubles
-// (normalised integers decoded as glTF 2.0 §3.11 says, sparse substitution applied).
+// Accessor contents: count elements of `components` numbers each (normalised integers decoded
+// as glTF 2.0 §3.11 says, sparse substitution applied). Plain FLOAT accessors, most of every
+// file, are not copied: their elements are read from the buffer where they are, so that ten
+// million keys are not first written out as doubles.
 struct AccessorValues {
   size_t count = 0;
   int components = 0;
   int component_type = 0;
   bool normalized = false;
-  std::vector<double> values;
+  std::vector<double> values;             // decoded, unless `floats` is set
+  const unsigned char* floats = nullptr;  // FLOAT, not sparse: element 0 in the buffer
+  uint64_t stride = 0;                    // bytes from one element of `floats` to the next
+
+  // Element k's components into out[0..components).
+  void element(size_t k, double* out) const {
+    if (floats == nullptr) {
+      for (int c = 0; c < components; ++c) out[c] = values[k * components + c];
+      return;
+    }
+    float stored[16];
+    std::memcpy(stored, floats + k * stride, sizeof(float) * components);
+    for (int c = 0; c < components; ++c) out[c] = stored[c];
+  }
+  // Every number, decoded, count × components.
+  std::vector<double> decoded() const {
+    if (floats == nullptr) return values;
+    std::vector<double> all(count * components);
+    for (size_t k = 0; k < count; ++k) element(k, &all[k * components]);
+    return all;
+  }
 };
 
 // Reads accessor `index` for the glTF place `where`, checking every index, type, offset,

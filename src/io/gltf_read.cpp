@@ -213,19 +213,61 @@ class AnimationReader {
 
     Result<AccessorValues> input = readAccessor(document_, buffers_, sampler.value("input", json()), where + ".input", "SCALAR", {kFloat});
     if (!input.ok()) return input.status();
-    track.times = std::move(input.value().values);
+    const AccessorValues& times = input.value();
+    if (cubic && times.count < 2) return invalidInput(where, "CUBICSPLINE needs at least 2 keys");
+    if (defer_values_) {
+      double first = 0, last = 0;
+      times.element(0, &first);
+      times.element(times.count - 1, &last);
+      // Ends that cannot be right are reported now, by the check that names the first wrong time.
+      if (!(std::isfinite(first) && first >= 0 && std::isfinite(last) && (times.count == 1 || last > first))) {
+        Status read = readTimes(times, where, track);
+        if (!read.ok()) return read;
+        track.times.clear();
+      }
+      if (time_spans_ != nullptr) time_spans_->emplace_back(first, last);
+      return Status::success();
+    }
+    Status read = readTimes(times, where, track);
+    if (!read.ok()) return read;
+    return readValues(sampler, where, track);
+  }
+
+ public:
+  std::vector<std::pair<double, double>>* time_spans_ = nullptr;  // where read() puts deferred spans
+
+  static Status readTimes(const AccessorValues& times, const std::string& where, Track& track) {
+    track.times.resize(times.count);
     for (size_t k = 0; k < track.times.size(); ++k) {
+      times.element(k, &track.times[k]);
       const double t = track.times[k];
       if (!std::isfinite(t) || t < 0) return invalidInput(where + ".input", "time " + std::to_string(k) + " is " + formatNumber(t) + " (times must be finite and >= 0)");
       if (k > 0 && !(t > track.times[k - 1])) {
         return invalidInput(where + ".input", "times must increase strictly: time " + std::to_string(k) + " (" + formatNumber(t) + ") follows " + formatNumber(track.times[k - 1]));
       }
     }
-    if (cubic && track.times.size() < 2) return invalidInput(where, "CUBICSPLINE needs at least 2 keys");
-    return defer_values_ ? Status::success() : readValues(sampler, where, track);
+    return Status::success();
   }
 
- public:
+  // LINEAR and STEP rotation keys, normalised, in one pass over the stored numbers.
+  static Status readRotations(const AccessorValues& output, const std::string& where, Track& track) {
+    track.format = RotationFormat{Representation::kQuaternion, {}};
+    track.rotations.resize(track.times.size());
+    for (size_t k = 0; k < track.rotations.size(); ++k) {
+      double xyzw[4];
+      output.element(k, xyzw);
+      const Quat value = quatFromXyzw(xyzw);
+      const double length = quatLength(value);
+      if (!(length > 1e-6) || !std::isfinite(length)) {
+        return invalidInput(where + ".output", "key " + std::to_string(k) + " is a zero or non-finite quaternion");
+      }
+      if (std::fabs(length - 1.0) > kUnitQuaternionSlack) ++track.non_unit_keys;
+      const double scale = 1 / length;  // one division, not four
+      track.rotations[k] = Quat(value.w * scale, value.x * scale, value.y * scale, value.z * scale);
+    }
+    return Status::success();
+  }
+
   // The output half of readSampler, for a track whose times are read.
   Status readValues(const json& sampler, const std::string& where, Track& track) {
     const bool cubic = track.interpolation == Interpolation::kCubicSpline;
@@ -253,29 +295,24 @@ class AnimationReader {
     } else if (elements != keys * per_key) {
       return invalidInput(where + ".output", "accessor has " + std::to_string(elements) + " elements, input has " + std::to_string(keys) + (cubic ? " keys (CUBICSPLINE needs 3 per key)" : ""));
     }
-    const std::vector<double>& v = output.value().values;
     track.storage = std::string(type) + " " + componentTypeName(output.value().component_type) + (output.value().normalized ? " normalized" : "");
-    if (rotation) {
+    if (rotation && !cubic) return readRotations(output.value(), where, track);
+    const std::vector<double> v = output.value().decoded();
+    if (rotation) {  // CUBICSPLINE: Hermite runs on the components as stored, so no key is normalised
       track.format = RotationFormat{Representation::kQuaternion, {}};
       track.rotations.resize(keys);
-      if (cubic) {
-        track.rotation_in_tangents.resize(keys);
-        track.rotation_out_tangents.resize(keys);
-      }
+      track.rotation_in_tangents.resize(keys);
+      track.rotation_out_tangents.resize(keys);
       for (size_t k = 0; k < keys; ++k) {
         const double* base = &v[k * per_key * 4];
-        Quat value = quatFromXyzw(base + (cubic ? 4 : 0));
-        if (!(quatLength(value) > 1e-6) || !std::isfinite(quatLength(value))) {
+        const Quat value = quatFromXyzw(base + 4);
+        const double length = quatLength(value);
+        if (!(length > 1e-6) || !std::isfinite(length)) {
           return invalidInput(where + ".output", "key " + std::to_string(k) + " is a zero or non-finite quaternion");
         }
-        if (std::fabs(quatLength(value) - 1.0) > kUnitQuaternionSlack) ++track.non_unit_keys;
-        if (cubic) {
-          // Hermite runs on the components as stored; only the linear kinds normalise keys.
-          track.rotation_in_tangents[k] = quatFromXyzw(base);
-          track.rotation_out_tangents[k] = quatFromXyzw(base + 8);
-        } else {
-          value = quatNormalize(value);
-        }
+        if (std::fabs(length - 1.0) > kUnitQuaternionSlack) ++track.non_unit_keys;
+        track.rotation_in_tangents[k] = quatFromXyzw(base);
+        track.rotation_out_tangents[k] = quatFromXyzw(base + 8);
         track.rotations[k] = value;
       }
       return Status::success();
@@ -389,21 +426,29 @@ Result<GltfInput> readGltf(Bytes bytes, const GltfReadOptions& options) {
   }
 
   GltfInput result;
-  Status status = AnimationReader(*asset, result.clip, asset->pass_through, options.defer_values).read();
+  AnimationReader reader(*asset, result.clip, asset->pass_through, options.defer_values);
+  reader.time_spans_ = &result.time_spans;
+  Status status = reader.read();
   if (!status.ok()) return status;
   if (!warn.empty()) result.warnings.push_back("glTF: " + firstLine(warn));
   result.asset = std::move(asset);
   return result;
 }
 
-Status readDeferredValues(const GltfAsset& asset, Track& track) {
-  // read() checked the way to the sampler when it read the times.
+Status readDeferredKeys(const GltfAsset& asset, Track& track) {
+  // read() checked the way to the sampler and its input accessor.
   const json& animation = asset.document["animations"][static_cast<size_t>(track.source_animation)];
   const size_t s = animation["channels"][static_cast<size_t>(track.source_channel)]["sampler"].get<size_t>();
+  const json& sampler = animation["samplers"][s];
+  const std::string where = "animations[" + std::to_string(track.source_animation) + "].samplers[" + std::to_string(s) + "]";
+  Result<AccessorValues> times = readAccessor(asset.document, asset.buffers, sampler["input"], where + ".input", "SCALAR", {kFloat});
+  if (!times.ok()) return times.status();
+  Status read = AnimationReader::readTimes(times.value(), where, track);
+  if (!read.ok()) return read;
   Clip unused_clip;
   std::vector<GltfAsset::PassThrough> unused_pass_through;
   AnimationReader reader(asset, unused_clip, unused_pass_through, false);
-  return reader.readValues(animation["samplers"][s], "animations[" + std::to_string(track.source_animation) + "].samplers[" + std::to_string(s) + "]", track);
+  return reader.readValues(sampler, where, track);
 }
 
 size_t nodeCount(const GltfAsset& asset) {

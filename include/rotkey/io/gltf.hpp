@@ -28,9 +28,9 @@ struct GltfReadOptions {
   std::string path;                  // the input file ("-" for standard input)
   bool binary = false;               // .glb
   bool allow_outside_paths = false;  // read buffers outside the input's folder
-  // Read every track's times but leave its values for readDeferredValues: a caller that
-  // handles tracks one at a time then never holds all of them decoded. Errors in values are
-  // then found after errors in times.
+  // Check each track's times accessor but leave its keys for readDeferredKeys: a caller that
+  // handles tracks one at a time then never holds all of them decoded, and can decode them in
+  // parallel. Only the first and last time of each track are read (GltfInput::time_spans).
   bool defer_values = false;
   // What data: URIs and buffer files may hold in total (ROTKEY_MAX_BUFFER_MIB sets it).
   size_t max_buffer_bytes = kDefaultMaxBufferBytes;
@@ -40,15 +40,18 @@ struct GltfInput {
   Clip clip;  // one track per channel, in animation and channel order
   std::shared_ptr<GltfAsset> asset;
   Warnings warnings;
+  // With defer_values: each track's first and last time, in track order (its times are empty).
+  std::vector<std::pair<double, double>> time_spans;
 };
 
 // `bytes` is the whole file, taken over: a GLB's BIN chunk becomes buffer data in place.
 // Errors name the glTF place: "animations[1].samplers[4].output: ...".
 Result<GltfInput> readGltf(std::vector<unsigned char> bytes, const GltfReadOptions& options);
 
-// Reads the values of a track that readGltf left without them (GltfReadOptions::defer_values).
-// Safe to call for different tracks of one asset from different threads.
-Status readDeferredValues(const GltfAsset& asset, Track& track);
+// Reads the times and values of a track that readGltf left without them
+// (GltfReadOptions::defer_values), with the errors readGltf would have given. Safe to call for
+// different tracks of one asset from different threads.
+Status readDeferredKeys(const GltfAsset& asset, Track& track);
 
 struct GltfWriteOptions {
   std::string output_path;  // decides the name of the .bin beside a .gltf; "-" embeds
