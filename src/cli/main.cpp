@@ -1,4 +1,6 @@
 // rotkey: parse the command line, dispatch to one subcommand, return its exit code.
+#include <malloc.h>
+
 #include <CLI/CLI.hpp>
 #include <clocale>
 #include <iostream>
@@ -14,6 +16,12 @@
 
 int main(int argc, char** argv) {
   std::setlocale(LC_ALL, "C");  // numbers are written the same everywhere
+  // Each channel's work allocates and frees a few megabytes. glibc would hand such blocks back
+  // to the system and fault them in again, zeroed, for the next channel (a fifth of the
+  // resample time of a 10M-key file): keep them for reuse, and map only blocks of 64 MiB or
+  // more (whole input and output buffers) on their own, so that freeing those returns them.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   using namespace rotkey::cli;
 
   CLI::App app{"rotkey: orientation keyframes for glTF - read any rotation representation, "

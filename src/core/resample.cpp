@@ -378,7 +378,7 @@ ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid
   }
 
   KeySequence keys;
-  if (!options.tolerance_rad) keys = dense;
+  if (!options.tolerance_rad) keys = measuring ? dense : std::move(dense);  // the measurement below needs dense
   if (options.tolerance_rad) {
     std::vector<size_t> kept;
     if (step) {
