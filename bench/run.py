@@ -31,6 +31,11 @@ def run_once(command, work):
     forked from (about 30 MB), and hide the small runs."""
     gnu_time = os.path.exists("/usr/bin/time")
     peak_file = os.path.join(work, "peak.txt")
+    # Every tool writes a new file: replacing the last run's output would time the file system
+    # freeing it (50 ms for 80 MB here), for whichever tool happens to overwrite.
+    output = command[command.index("-o") + 1] if "-o" in command else command[-1]
+    if os.path.isfile(output):
+        os.unlink(output)
     wrapped = ["/usr/bin/time", "-f", "%M", "-o", peak_file] + command if gnu_time else command
     start = time.perf_counter()
     process = subprocess.Popen(wrapped, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)

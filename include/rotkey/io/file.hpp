@@ -27,7 +27,7 @@ struct OutputFile {
 };
 
 // Writes every output: a file (new, or existing through any symlinks) goes to a temporary file
-// in its own folder, is flushed to disk, and only when all are complete are they renamed into
+// in its own folder (not fsync'd), and only when all are complete are they renamed into
 // place, so on any error no output file is created or changed. Standard output ("-") and other
 // streams (pipes, devices such as /dev/null) are written in place after that. Errors:
 // kOutputFailed with the path and the system's reason.
