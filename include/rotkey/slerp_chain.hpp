@@ -1,7 +1,7 @@
 // A chain of slerp segments through sign-continuous keys, sampled at increasing times in one
 // pass: the hot loop of resampling, where most grid times fall in the segment of the last one
 // or the next. A segment costs one dot product and a square root (for the turn bound), a
-// sample the series of slerpWeight; the results agree with slerp() to rounding.
+// sample the series of slerpWeights; the results agree with slerp() to rounding.
 #pragma once
 
 #include <cstddef>

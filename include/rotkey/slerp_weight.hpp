@@ -5,14 +5,25 @@
 namespace rotkey {
 
 // Slerp of unit quaternions a, b with a·b = cos φ is (sin((1−u)φ)·a + sin(uφ)·b) / sin φ.
-// sin(uφ)/sin φ, the weight of b, for cos φ in [kSlerpWeightMinCos, 1] and u in [0, 1], from
-// the hypergeometric series (it continues U_{n−1}(cos φ) = sin(nφ)/sin φ to any n = u)
+// sin(uφ)/sin φ, the weight of b, for cos φ in [kSlerpWeightMinCos, 1] and u in
+// [kSlerpWeightMinU, kSlerpWeightMaxU], from the hypergeometric series (it continues
+// U_{n−1}(cos φ) = sin(nφ)/sin φ to any n = u)
 //   sin(uφ)/sin φ = u · Σ_i c_i,  c_0 = 1,  c_i = c_{i−1} · (u² − i²)/(i(2i + 1)) · (cos φ − 1),
-// whose terms shrink by a factor (1 − cos φ)/2 or less: keys 10° apart need 4 terms, 120°
-// apart 27. Agrees with the trigonometric form to within 2 units in the last place.
+// whose terms shrink by a factor (1 − cos φ)/2 or less once i > |u|: keys 10° apart need 4
+// terms, 120° apart 28. Agrees with the trigonometric form to within 2e-15.
 double slerpWeight(double cos_angle, double u);
 
-// Where the series is used: up to 120° between the rotations (60° on the 4-sphere).
+// Both weights of slerp(a, b, u), of a and of b: slerpWeight(cos φ, 1 − u) and
+// slerpWeight(cos φ, u) in one loop, whose two chains of products overlap.
+struct SlerpWeights {
+  double a, b;
+};
+SlerpWeights slerpWeights(double cos_angle, double u);
+
+// Where the series is used: up to 120° between the rotations (60° on the 4-sphere), and from
+// interpolation out to the extrapolations of the spline constructions (Double is u = 2).
 constexpr double kSlerpWeightMinCos = 0.5;
+constexpr double kSlerpWeightMinU = -2;
+constexpr double kSlerpWeightMaxU = 3;
 
 }  // namespace rotkey

@@ -11,8 +11,11 @@ Quat slerp(const Quat& a, const Quat& b, double u) {
   const Quat bb = dot < 0 ? -b : b;
   const double c = std::fabs(dot);
   // Keys up to 120° apart, the common case: the weighted sum, with no trigonometry.
-  if (c >= kSlerpWeightMinCos && u >= 0 && u <= 1) return quatNormalize(a * slerpWeight(c, 1 - u) + bb * slerpWeight(c, u));
-  // Farther, or extrapolating: a⁻¹b is the relative rotation; its power by u via log/exp stays accurate for tiny angles
+  if (c >= kSlerpWeightMinCos && u >= kSlerpWeightMinU && u <= kSlerpWeightMaxU) {
+    const SlerpWeights w = slerpWeights(c, u);
+    return quatNormalize(a * w.a + bb * w.b);
+  }
+  // Farther, or extrapolating farther: a⁻¹b is the relative rotation; its power by u via log/exp stays accurate for tiny angles
   // (quatExp's series) and at 180° (quatLog's atan2).
   const Quat relative = quatMultiply(quatConjugate(a), bb);
   return quatNormalize(quatMultiply(a, quatPow(relative, u)));
@@ -57,9 +60,17 @@ BezierControls bezierControls(const std::vector<double>& times, const std::vecto
 }
 
 Quat bezierPoint(const Quat& p0, const Quat& p1, const Quat& p2, const Quat& p3, double u) {
-  const Quat q01 = slerp(p0, p1, u), q12 = slerp(p1, p2, u), q23 = slerp(p2, p3, u);
-  const Quat q012 = slerp(q01, q12, u), q123 = slerp(q12, q23, u);
-  return slerp(q012, q123, u);
+  // The inner steps are not normalised: slerp of unit quaternions by the weights is unit to
+  // rounding, and the last step normalises once.
+  const auto step = [u](const Quat& a, const Quat& b) {
+    const double dot = quatDot(a, b);
+    const double c = std::fabs(dot);
+    if (c < kSlerpWeightMinCos) return slerp(a, b, u);
+    const SlerpWeights w = slerpWeights(c, u);
+    return a * w.a + (dot < 0 ? -b : b) * w.b;
+  };
+  const Quat q01 = step(p0, p1), q12 = step(p1, p2), q23 = step(p2, p3);
+  return quatNormalize(step(step(q01, q12), step(q12, q23)));
 }
 
 std::vector<Quat> squadControls(const std::vector<Quat>& keys) {

@@ -45,7 +45,10 @@ Quat SlerpChain::at(double t) {
   const Quat& a = keys_[segment_];
   if (u == 0) return a;
   const Quat& b = keys_[segment_ + 1];
-  if (cos_ >= kSlerpWeightMinCos) return quatNormalize(a * slerpWeight(cos_, 1 - u) + b * slerpWeight(cos_, u));
+  if (cos_ >= kSlerpWeightMinCos) {
+    const SlerpWeights w = slerpWeights(cos_, u);
+    return quatNormalize(a * w.a + b * w.b);
+  }
   return slerp(a, b, u);
 }
 

@@ -21,12 +21,28 @@ double slerpWeight(double cos_angle, double u) {
   const double d = cos_angle - 1;
   const double u2 = u * u;
   double term = 1, sum = 1;
-  // Stop once a term no longer changes the sum, which is sin(uφ)/(u·sin φ) >= 1 (sine is concave).
+  // Stop once a term is below a tenth of the last place of a weight near 1: from there on
+  // every term is smaller than the one before.
   for (int i = 1; i <= kMaxTerms && std::fabs(term) > 1e-17; ++i) {
     term *= (u2 - static_cast<double>(i) * i) * kReciprocals.value[i] * d;
     sum += term;
   }
   return u * sum;
+}
+
+SlerpWeights slerpWeights(double cos_angle, double u) {
+  const double d = cos_angle - 1;
+  const double v = 1 - u;
+  const double u2 = u * u, v2 = v * v;
+  double term_u = 1, sum_u = 1, term_v = 1, sum_v = 1;
+  for (int i = 1; i <= kMaxTerms && (std::fabs(term_u) > 1e-17 || std::fabs(term_v) > 1e-17); ++i) {
+    const double step = kReciprocals.value[i] * d, square = static_cast<double>(i) * i;
+    term_u *= (u2 - square) * step;
+    term_v *= (v2 - square) * step;
+    sum_u += term_u;
+    sum_v += term_v;
+  }
+  return {v * sum_v, u * sum_u};
 }
 
 }  // namespace rotkey

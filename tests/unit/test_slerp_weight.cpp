@@ -14,10 +14,13 @@ using test::aboutAxis;
 using test::sameRotation;
 
 TEST(SlerpWeight, IsTheRatioOfSinesOverTheWholeRangeOfTheSeries) {
-  // φ from 1e-6 rad to the 60° where slerp stops using the series; u across [0, 1].
+  // φ from 1e-6 rad to the 60° where slerp stops using the series; u across its whole range.
   for (double phi : {1e-6, 1e-3, 0.01, 0.1, 0.3, 0.6, 0.9, 1.0, std::acos(kSlerpWeightMinCos)}) {
-    for (double u = 0; u <= 1.0; u += 1.0 / 64) {
+    for (double u = kSlerpWeightMinU; u <= kSlerpWeightMaxU; u += 1.0 / 64) {
       EXPECT_NEAR(slerpWeight(std::cos(phi), u), std::sin(u * phi) / std::sin(phi), 2e-15) << "phi " << phi << " u " << u;
+      const SlerpWeights both = slerpWeights(std::cos(phi), u);
+      EXPECT_NEAR(both.a, std::sin((1 - u) * phi) / std::sin(phi), 2e-15);
+      EXPECT_NEAR(both.b, std::sin(u * phi) / std::sin(phi), 2e-15);
     }
   }
 }
@@ -36,7 +39,7 @@ TEST(SlerpWeight, SlerpAgreesOnBothSidesOfWhereTheSeriesStops) {
   const Quat a = aboutAxis(Vec3(0.3, -0.5, 0.8), 0.4);
   for (double apart : {2.0943951023931953 - 1e-9, 2.0943951023931953 + 1e-9, 0.05, 3.0}) {
     const Quat b = quatMultiply(a, aboutAxis(Vec3(1, 2, -1), apart));
-    for (double u : {0.1, 0.5, 0.9}) {
+    for (double u : {-1.5, 0.1, 0.5, 0.9, 2.0, 2.7}) {
       const Quat got = slerp(a, b, u);
       EXPECT_NEAR(quatLength(got), 1.0, 1e-15);
       EXPECT_TRUE(sameRotation(got, quatMultiply(a, aboutAxis(Vec3(1, 2, -1), u * apart)), 1e-14)) << apart << " " << u;
