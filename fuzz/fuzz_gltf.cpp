@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.binary = size >= 4 && std::memcmp(data, "glTF", 4) == 0;
   options.path = options.binary ? "/nonexistent-rotkey-fuzz/in.glb" : "/nonexistent-rotkey-fuzz/in.gltf";
   options.max_buffer_bytes = size_t(64) << 20;
-  rotkey::Result<rotkey::io::GltfInput> input = rotkey::io::readGltf(std::move(bytes), options);
+  rotkey::Result<rotkey::io::GltfInput> input = rotkey::io::readGltf(rotkey::io::SharedBytes(std::move(bytes)), options);
   if (!input.ok()) return 0;
   rotkey::Warnings warnings;
   (void)rotkey::io::writeGltf(input.value().clip, input.value().asset.get(), {"/nonexistent-rotkey-fuzz/out.glb", true, false}, &warnings);

@@ -59,7 +59,7 @@ Result<LoadedInput> loadInput(const std::string& path, const LoadOptions& option
   if (format.value() == io::Format::kGltf || format.value() == io::Format::kGlb) {
     Result<size_t> max_buffer_bytes = maxBufferBytes();
     if (!max_buffer_bytes.ok()) return max_buffer_bytes.status();
-    Result<std::vector<unsigned char>> bytes = io::readInputBytes(path);
+    Result<io::SharedBytes> bytes = io::readInputShared(path);
     if (!bytes.ok()) return bytes.status();
     io::GltfReadOptions read{path, format.value() == io::Format::kGlb, options.allow_outside_paths, options.defer_gltf_values,
                              max_buffer_bytes.value()};

@@ -201,7 +201,8 @@ void appendSplit(const RotationCurve& curve, double t0, double t1, KeySequence& 
   out.values.push_back(matchSign(out.values.back(), sampleGrid(curve, t1)));
 }
 
-void warnAboutInput(const Track& track, const Method method, ResampleReport& report) {
+// The report's sign flips, and warnings about keys near gimbal lock or half a turn apart.
+void inspectInput(const Track& track, const Method method, ResampleReport& report) {
   if (track.format.representation == Representation::kEuler ||
       track.format.representation == Representation::kHeadingPitchRoll) {
     double nearest = kPi;
@@ -215,14 +216,18 @@ void warnAboutInput(const Track& track, const Method method, ResampleReport& rep
   }
   const bool short_path = method == Method::kSlerp || method == Method::kNlerp ||
                           (method == Method::kOwn && (track.interpolation == Interpolation::kSlerp || track.interpolation == Interpolation::kNlerp));
-  if (!short_path) return;
-  // 2·acos|dot| > π − 1e-6 without the arccosine: |dot| < sin(0.5e-6).
-  const double half_turn_dot = std::sin(0.5e-6);
+  // One pass over the neighbours' dot products: sign flips (as signFlips counts them) and,
+  // for short-path methods, the first half turn: 2·acos|dot| > π − 1e-6 without the
+  // arccosine, |dot| < sin(0.5e-6).
+  const double half_turn_dot = short_path ? std::sin(0.5e-6) : -1;
+  bool half_turn_found = false;
   for (size_t k = 0; k + 1 < track.keyCount(); ++k) {
-    if (std::fabs(quatDot(track.rotations[k], track.rotations[k + 1])) < half_turn_dot) {
+    const double dot = quatDot(track.rotations[k], track.rotations[k + 1]);
+    if (dot < 0) ++report.sign_flips_fixed;
+    if (!half_turn_found && std::fabs(dot) < half_turn_dot) {
+      half_turn_found = true;
       report.warnings.push_back("keys " + std::to_string(k) + " and " + std::to_string(k + 1) +
                                 " are 180 deg apart: the direction of the short path between them is undefined");
-      break;
     }
   }
 }
@@ -285,8 +290,7 @@ ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid
   ResampledTrack out;
   ResampleReport& report = out.report;
   report.keys_in = track.keyCount();
-  report.sign_flips_fixed = signFlips(track);
-  warnAboutInput(track, options.method, report);
+  inspectInput(track, options.method, report);
 
   const bool step = curve.interpolation() == Interpolation::kStep;
   // The check points of the intervals the tolerance refinement accepted, in order: these

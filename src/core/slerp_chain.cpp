@@ -46,8 +46,9 @@ Quat SlerpChain::at(double t) {
   if (u == 0) return a;
   const Quat& b = keys_[segment_ + 1];
   if (cos_ >= kSlerpWeightMinCos) {
+    // Unit to rounding without normalising (|w.a·a + w.b·b| = 1 for unit keys).
     const SlerpWeights w = slerpWeights(cos_, u);
-    return quatNormalize(a * w.a + b * w.b);
+    return a * w.a + b * w.b;
   }
   return slerp(a, b, u);
 }

@@ -159,6 +159,28 @@ Result<std::vector<unsigned char>> readInputBytes(const std::string& path) {
   return readInputAs<std::vector<unsigned char>>(path);
 }
 
+Result<SharedBytes> readInputShared(const std::string& path) {
+  if (path != "-") {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    struct stat info {};
+    if (fd >= 0 && ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0) {
+      const size_t size = static_cast<size_t>(info.st_size);
+      void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+      ::close(fd);
+      if (mapped != MAP_FAILED) {
+        std::shared_ptr<const void> owner(mapped, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
+        return SharedBytes(std::move(owner), static_cast<const unsigned char*>(mapped), size);
+      }
+    } else if (fd >= 0) {
+      ::close(fd);
+    }
+  }
+  // Streams, empty files, and whatever cannot be mapped are read, with readInputBytes' errors.
+  Result<std::vector<unsigned char>> bytes = readInputBytes(path);
+  if (!bytes.ok()) return bytes.status();
+  return SharedBytes(std::move(bytes).value());
+}
+
 Status writeOutputs(const std::vector<OutputFile>& files) {
   std::vector<Target> targets;
   for (const OutputFile& file : files) {

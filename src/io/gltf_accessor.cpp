@@ -77,7 +77,7 @@ size_t arraySize(const json& document, const char* key) {
 }
 
 // The bytes of bufferView `view_index`, checked against its buffer.
-Result<const unsigned char*> viewBytes(const json& document, const std::vector<Bytes>& buffers,
+Result<const unsigned char*> viewBytes(const json& document, const std::vector<SharedBytes>& buffers,
                                        size_t view_index, const std::string& where, uint64_t* length,
                                        uint64_t* stride) {
   const json& view = document["bufferViews"][view_index];
@@ -99,7 +99,7 @@ Result<const unsigned char*> viewBytes(const json& document, const std::vector<B
 
 }  // namespace
 
-Result<AccessorValues> readAccessor(const json& document, const std::vector<Bytes>& buffers,
+Result<AccessorValues> readAccessor(const json& document, const std::vector<SharedBytes>& buffers,
                                     const json& index_value, const std::string& where,
                                     const char* type, std::initializer_list<int> allowed_types) {
   const size_t accessor_count = arraySize(document, "accessors");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "rotkey/io/gltf.hpp"
+#include "rotkey/io/shared_bytes.hpp"
 #include "rotkey/status.hpp"
 
 namespace rotkey::io {
@@ -15,7 +16,7 @@ using Bytes = std::vector<unsigned char>;
 
 struct GltfAsset {
   nlohmann::ordered_json document;  // the JSON as read, untouched, keys in file order
-  std::vector<Bytes> buffers;  // the data of every buffer, as loaded
+  std::vector<SharedBytes> buffers;  // the data of every buffer, as loaded (a GLB's BIN: a view of the file)
   std::string folder;          // the input's folder, for external images
   // Channels rotkey does not turn into tracks (no node, or a path such as KHR_animation_pointer's
   // "pointer"): written back as they were, with their samplers' accessors.
@@ -49,6 +50,18 @@ struct AccessorValues {
     std::memcpy(stored, floats + k * stride, sizeof(float) * components);
     for (int c = 0; c < components; ++c) out[c] = stored[c];
   }
+  // The same for a caller that knows the accessor has N components: a fixed-size copy, no
+  // library call per element.
+  template <int N>
+  void element(size_t k, double* out) const {
+    if (floats == nullptr) {
+      for (int c = 0; c < N; ++c) out[c] = values[k * N + c];
+      return;
+    }
+    float stored[N];
+    std::memcpy(stored, floats + k * stride, sizeof(stored));
+    for (int c = 0; c < N; ++c) out[c] = stored[c];
+  }
   // Every number, decoded, count × components.
   std::vector<double> decoded() const {
     if (floats == nullptr) return values;
@@ -61,7 +74,7 @@ struct AccessorValues {
 // Reads accessor `index` for the glTF place `where`, checking every index, type, offset,
 // stride and length against the bytes present before allocating. `allowed_types` lists the
 // accepted component types; `type` is the accessor type name ("SCALAR", "VEC3", "VEC4").
-Result<AccessorValues> readAccessor(const nlohmann::ordered_json& document, const std::vector<Bytes>& buffers,
+Result<AccessorValues> readAccessor(const nlohmann::ordered_json& document, const std::vector<SharedBytes>& buffers,
                                     const nlohmann::ordered_json& index, const std::string& where,
                                     const char* type, std::initializer_list<int> allowed_types);
 

@@ -36,7 +36,8 @@ Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* share
         xyzwFromQuat(track.rotations[k], p), p += 4;
         xyzwFromQuat(track.rotation_out_tangents[k], p), p += 4;
       } else {
-        xyzwFromQuat(quatNormalize(track.rotations[k]), p), p += 4;
+        const Quat& q = track.rotations[k];
+        xyzwFromQuat(q * (1 / quatLength(q)), p), p += 4;  // normalised, with one division
       }
     }
     return keys;

@@ -26,8 +26,7 @@ struct FileAccess {
   size_t max_bytes = 0;
   size_t bytes_read = 0;
   std::string refused;
-  // A GLB's BIN chunk, handed to tinygltf as the file kGlbBinName so that it takes the bytes
-  // by swapping vectors: its GLB loader would copy them, twice the memory for a big file.
+  // What tinygltf is given for a GLB's BIN chunk, as the file kGlbBinName (see readGltf).
   Bytes* glb_bin = nullptr;
 };
 
@@ -189,7 +188,7 @@ class AnimationReader {
 
  private:
   const json& document_;
-  const std::vector<Bytes>& buffers_;
+  const std::vector<SharedBytes>& buffers_;
   Clip& clip_;
   std::vector<GltfAsset::PassThrough>& pass_through_;
   const bool defer_values_;
@@ -239,7 +238,7 @@ class AnimationReader {
   static Status readTimes(const AccessorValues& times, const std::string& where, Track& track) {
     track.times.resize(times.count);
     for (size_t k = 0; k < track.times.size(); ++k) {
-      times.element(k, &track.times[k]);
+      times.element<1>(k, &track.times[k]);
       const double t = track.times[k];
       if (!std::isfinite(t) || t < 0) return invalidInput(where + ".input", "time " + std::to_string(k) + " is " + formatNumber(t) + " (times must be finite and >= 0)");
       if (k > 0 && !(t > track.times[k - 1])) {
@@ -255,7 +254,7 @@ class AnimationReader {
     track.rotations.resize(track.times.size());
     for (size_t k = 0; k < track.rotations.size(); ++k) {
       double xyzw[4];
-      output.element(k, xyzw);
+      output.element<4>(k, xyzw);
       const Quat value = quatFromXyzw(xyzw);
       const double length = quatLength(value);
       if (!(length > 1e-6) || !std::isfinite(length)) {
@@ -344,7 +343,7 @@ class AnimationReader {
 
 }  // namespace
 
-Result<GltfInput> readGltf(Bytes bytes, const GltfReadOptions& options) {
+Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options) {
   std::string_view json_text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   std::string glb_json;
   size_t bin_offset = 0, bin_size = 0;
@@ -390,22 +389,30 @@ Result<GltfInput> readGltf(Bytes bytes, const GltfReadOptions& options) {
   loader.SetFsCallbacks(tinygltf::FsCallbacks{fileExists, expandNothing, readWholeFile, writeNothing, &access});
   tinygltf::Model model;
   std::string err, warn;
-  // A GLB whose first buffer is its BIN chunk (glTF 2.0 §4.4.3.3) loads as text JSON with that
-  // buffer named as a file served from `bytes` itself: the chunk moves to the front of the
-  // file's storage and becomes the buffer's data, with no second copy.
+  // A GLB whose first buffer is its BIN chunk (glTF 2.0 §4.4.3.3): that buffer is a view of
+  // the chunk in `bytes`, never copied. tinygltf, which only checks the structure here, loads
+  // the JSON as text with the buffer named as a file served by readWholeFile: one byte, unless
+  // an image lies in a bufferView (tinygltf hands those to the image loader by address, so
+  // it gets a copy of the whole chunk).
   const json* first_buffer = nullptr;
   if (auto list = asset->document.find("buffers"); list != asset->document.end() && list->is_array() && !list->empty()) first_buffer = &(*list)[0];
   const uint64_t bin_length = first_buffer != nullptr && first_buffer->is_object() ? first_buffer->value("byteLength", uint64_t(0)) : 0;
   const bool bin_in_place = has_bin && first_buffer != nullptr && first_buffer->is_object() && !first_buffer->contains("uri") &&
                             bin_length > 0 && bin_length <= bin_size;
   bool loaded = false;
+  Bytes served;
   if (bin_in_place) {
+    bool images_in_views = false;
+    if (auto images = asset->document.find("images"); images != asset->document.end() && images->is_array()) {
+      for (const json& image : *images) images_in_views |= image.is_object() && image.contains("bufferView");
+    }
+    const unsigned char* bin = bytes.data() + bin_offset;
+    served = images_in_views ? Bytes(bin, bin + bin_length) : Bytes(1, 0);
     json patched = asset->document;
     patched["buffers"][0]["uri"] = kGlbBinName;
+    patched["buffers"][0]["byteLength"] = served.size();
     const std::string patched_text = patched.dump();
-    std::memmove(bytes.data(), bytes.data() + bin_offset, static_cast<size_t>(bin_length));
-    bytes.resize(static_cast<size_t>(bin_length));
-    access.glb_bin = &bytes;
+    access.glb_bin = &served;
     loaded = loader.LoadASCIIFromString(&model, &err, &warn, patched_text.data(), static_cast<unsigned int>(patched_text.size()), asset->folder);
   } else if (options.binary) {
     loaded = loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), asset->folder);
@@ -413,16 +420,19 @@ Result<GltfInput> readGltf(Bytes bytes, const GltfReadOptions& options) {
     loaded = loader.LoadASCIIFromString(&model, &err, &warn, json_text.data(), static_cast<unsigned int>(json_text.size()), asset->folder);
   }
   if (!loaded) return invalidInput("", "glTF: " + firstLine(err.empty() ? warn : err));
-  bytes = Bytes();
 
   const json& buffers = asset->document.value("buffers", json::array());
   if (buffers.is_array() && model.buffers.size() != buffers.size()) return invalidInput("buffers", "could not all be loaded");
   for (size_t n = 0; n < model.buffers.size(); ++n) {
+    if (n == 0 && bin_in_place) {
+      asset->buffers.push_back(bytes.view(bin_offset, static_cast<size_t>(bin_length)));
+      continue;
+    }
     const uint64_t declared = buffers[n].value("byteLength", uint64_t(0));
     if (model.buffers[n].data.size() < declared) {
       return invalidInput("buffers[" + std::to_string(n) + "]", "has " + std::to_string(model.buffers[n].data.size()) + " bytes, byteLength says " + std::to_string(declared));
     }
-    asset->buffers.push_back(std::move(model.buffers[n].data));
+    asset->buffers.emplace_back(std::move(model.buffers[n].data));
   }
 
   GltfInput result;

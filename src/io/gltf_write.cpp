@@ -106,7 +106,7 @@ class Writer {
     if (base_ != nullptr) {
       if (Status s = keepNonAnimationData(); !s.ok()) return s;
       // What the output keeps of the input's buffers is copied; nobody else needs the rest.
-      if (owned_base_ != nullptr && owned_base_.use_count() == 1) owned_base_->buffers = std::vector<Bytes>();
+      if (owned_base_ != nullptr && owned_base_.use_count() == 1) owned_base_->buffers = std::vector<SharedBytes>();
     }
     if (Status s = writeAnimations(); !s.ok()) return s;
     finishBuffers();
@@ -454,7 +454,7 @@ class Writer {
       }
     }
     if (base_ != nullptr) {
-      for (const Bytes& buffer : base_->buffers) size += buffer.size() + 4;
+      for (const SharedBytes& buffer : base_->buffers) size += buffer.size() + 4;
     }
     return size;
   }

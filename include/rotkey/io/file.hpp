@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "rotkey/io/shared_bytes.hpp"
 #include "rotkey/status.hpp"
 
 namespace rotkey::io {
@@ -18,6 +19,10 @@ void adviseHugePages(void* data, size_t size);
 Result<std::string> readInput(const std::string& path);
 // The same as bytes, for buffers that become glTF buffer data without a copy.
 Result<std::vector<unsigned char>> readInputBytes(const std::string& path);
+// The same again, a regular file mapped read-only instead of read: its pages are the page
+// cache's, so a 200 MB GLB costs no allocation, zeroing or copy (a tenth of the time). Standard
+// input and other streams are read.
+Result<SharedBytes> readInputShared(const std::string& path);
 
 // One file of an output: its path (or "-" for standard output) and its bytes.
 struct OutputFile {

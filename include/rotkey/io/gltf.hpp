@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "rotkey/io/file.hpp"
+#include "rotkey/io/shared_bytes.hpp"
 #include "rotkey/status.hpp"
 #include "rotkey/track.hpp"
 
@@ -44,9 +45,9 @@ struct GltfInput {
   std::vector<std::pair<double, double>> time_spans;
 };
 
-// `bytes` is the whole file, taken over: a GLB's BIN chunk becomes buffer data in place.
-// Errors name the glTF place: "animations[1].samplers[4].output: ...".
-Result<GltfInput> readGltf(std::vector<unsigned char> bytes, const GltfReadOptions& options);
+// `bytes` is the whole file: a GLB's BIN chunk becomes buffer data in place, a view that keeps
+// the file's bytes alive. Errors name the glTF place: "animations[1].samplers[4].output: ...".
+Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options);
 
 // Reads the times and values of a track that readGltf left without them
 // (GltfReadOptions::defer_values), with the errors readGltf would have given. Safe to call for
