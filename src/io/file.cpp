@@ -18,15 +18,23 @@ Status outputError(const std::string& path, const std::string& what) {
   return {Code::kOutputFailed, "", "cannot write " + path + ": " + what};
 }
 
-bool writeAll(int fd, const std::string& bytes) {
+bool writeAll(int fd, const char* bytes, size_t size) {
   size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+  while (done < size) {
+    const ssize_t n = ::write(fd, bytes + done, size - done);
     if (n < 0) {
       if (errno == EINTR) continue;
       return false;
     }
     done += static_cast<size_t>(n);
+  }
+  return true;
+}
+
+bool writeAll(int fd, const OutputFile& file) {
+  if (!writeAll(fd, file.bytes.data(), file.bytes.size())) return false;
+  for (const SharedBytes& piece : file.tail) {
+    if (!writeAll(fd, reinterpret_cast<const char*>(piece.data()), piece.size())) return false;
   }
   return true;
 }
@@ -117,7 +125,7 @@ Result<std::string> writeTemporary(const std::string& target, const OutputFile& 
   const mode_t mask = ::umask(0);
   ::umask(mask);
   ::fchmod(fd, 0666 & ~mask);
-  const bool written = writeAll(fd, file.bytes) && writeAll(fd, file.tail);
+  const bool written = writeAll(fd, file);
   const int saved = errno;
   if (::close(fd) != 0 || !written) {
     const int reason = written ? errno : saved;
@@ -132,7 +140,7 @@ Status writeStream(const std::string& path, const OutputFile& file) {
   const std::string name = is_stdout ? "standard output" : file.path;
   const int fd = is_stdout ? STDOUT_FILENO : ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
   if (fd < 0) return outputError(name, std::strerror(errno));
-  bool written = writeAll(fd, file.bytes) && writeAll(fd, file.tail);
+  bool written = writeAll(fd, file);
   int saved = errno;
   if (!is_stdout && ::close(fd) != 0 && written) written = false, saved = errno;
   if (!written) return outputError(name, std::strerror(saved));

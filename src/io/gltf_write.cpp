@@ -16,31 +16,46 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-// The binary of the output asset, built by appending 4-byte aligned views (every component
-// type is at most 4 bytes, so accessor alignment follows).
+// The binary of the output asset as a list of pieces, appended as 4-byte aligned views (every
+// component type is at most 4 bytes, so accessor alignment follows). Encoded keys become
+// pieces as they are, so the output is written from where the workers left it, never copied
+// into one block; bytes kept from the input are copied, which lets the input go.
 class BinaryBuilder {
  public:
   // Appends bytes as a new bufferView of buffer 0; returns its JSON.
-  json addView(const void* data, size_t size) {
+  json addView(SharedBytes bytes) {
     align();
     json view = json::object();
     view["buffer"] = 0;
-    view["byteOffset"] = bytes_.size();
-    view["byteLength"] = size;
-    bytes_.append(static_cast<const char*>(data), size);
+    view["byteOffset"] = size_;
+    view["byteLength"] = bytes.size();
+    size_ += bytes.size();
+    pieces_.push_back(std::move(bytes));
     return view;
   }
-  std::string& bytes() { return bytes_; }
-  // Room for what will be appended: growing by doubling would briefly hold old and new.
-  // Reserved pages that stay unused are never touched, so an overestimate costs nothing.
-  void reserve(size_t size) {
-    bytes_.reserve(size);
-    adviseHugePages(bytes_.data(), bytes_.capacity());
+  json addCopy(const void* data, size_t size) {
+    const auto* begin = static_cast<const unsigned char*>(data);
+    return addView(SharedBytes(std::vector<unsigned char>(begin, begin + size)));
+  }
+  size_t size() const { return size_; }
+  void align() {
+    if (size_ % 4 == 0) return;
+    const size_t padding = 4 - size_ % 4;
+    pieces_.emplace_back(std::vector<unsigned char>(padding, 0));
+    size_ += padding;
+  }
+  std::vector<SharedBytes> takePieces() { return std::move(pieces_); }
+  // The pieces in one string, for the outputs that need it whole (base64 in a data: URI).
+  std::string joined() const {
+    std::string out;
+    out.reserve(size_);
+    for (const SharedBytes& piece : pieces_) out.append(reinterpret_cast<const char*>(piece.data()), piece.size());
+    return out;
   }
 
  private:
-  void align() { bytes_.append((4 - bytes_.size() % 4) % 4, '\0'); }
-  std::string bytes_;
+  std::vector<SharedBytes> pieces_;
+  size_t size_ = 0;
 };
 
 struct AnimationOut {
@@ -100,7 +115,6 @@ class Writer {
       document_ = json::object();
       document_["asset"] = {{"version", "2.0"}, {"generator", std::string("rotkey ") + ROTKEY_VERSION_STRING}};
     }
-    binary_.reserve(binarySizeBound());
     if (Status s = assignNodes(); !s.ok()) return s;
     if (Status s = groupAnimations(); !s.ok()) return s;
     if (base_ != nullptr) {
@@ -256,7 +270,7 @@ class Writer {
       if (buffer >= base_->buffers.size() || offset > base_->buffers[buffer].size() || length > base_->buffers[buffer].size() - offset) {
         return invalidInput("bufferViews[" + std::to_string(n) + "]", "runs past the end of buffer " + std::to_string(buffer));
       }
-      json copied = binary_.addView(base_->buffers[buffer].data() + offset, length);
+      json copied = binary_.addCopy(base_->buffers[buffer].data() + offset, length);
       for (auto& item : view.items()) {
         if (item.key() != "buffer" && item.key() != "byteOffset" && item.key() != "byteLength") copied[item.key()] = item.value();
       }
@@ -295,7 +309,7 @@ class Writer {
         image.erase("uri");
         image["mimeType"] = mime;
         image["bufferView"] = views_.size();
-        views_.push_back(binary_.addView(bytes.data(), bytes.size()));
+        views_.push_back(binary_.addCopy(bytes.data(), bytes.size()));
       } else {
         const std::filesystem::path moved = source.lexically_relative(out_folder);
         if (!moved.empty()) image["uri"] = percentEncodePath(moved.generic_string());
@@ -304,11 +318,13 @@ class Writer {
     return Status::success();
   }
 
-  // An accessor over float32 data just appended to the binary.
-  size_t addFloatAccessor(const std::vector<float>& data, int components, const char* type, bool with_bounds) {
+  // An accessor over float32 data, appended to the binary as it is.
+  size_t addFloatAccessor(std::shared_ptr<const std::vector<float>> floats, int components, const char* type, bool with_bounds) {
+    const std::vector<float>& data = *floats;
     json accessor = json::object();
     accessor["bufferView"] = views_.size();
-    views_.push_back(binary_.addView(data.data(), data.size() * sizeof(float)));
+    const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
+    views_.push_back(binary_.addView(SharedBytes(std::move(floats), bytes, data.size() * sizeof(float))));
     accessor["componentType"] = kFloat;
     accessor["count"] = data.size() / components;
     accessor["type"] = type;
@@ -332,7 +348,7 @@ class Writer {
   size_t timesAccessor(const std::shared_ptr<const std::vector<float>>& times) {
     if (auto it = times_by_address_.find(times.get()); it != times_by_address_.end()) return it->second;
     auto it = times_by_value_.find(*times);
-    const size_t index = it != times_by_value_.end() ? it->second : addFloatAccessor(*times, 1, "SCALAR", true);
+    const size_t index = it != times_by_value_.end() ? it->second : addFloatAccessor(times, 1, "SCALAR", true);
     if (it == times_by_value_.end()) times_by_value_.emplace(*times, index);
     times_by_address_.emplace(times.get(), index);
     times_held_.push_back(times);  // its address stays its own while it is a key
@@ -362,8 +378,7 @@ class Writer {
         const size_t input = timesAccessor(keys.value().times);
         const char* type = track->path == Path::kRotation ? "VEC4" : (track->path == Path::kWeights ? "SCALAR" : "VEC3");
         const int components = track->path == Path::kRotation ? 4 : (track->path == Path::kWeights ? 1 : 3);
-        const size_t output = addFloatAccessor(keys.value().values, components, type, false);
-        keys.value().values = std::vector<float>();  // copied: release it before the next track's
+        const size_t output = addFloatAccessor(std::make_shared<const std::vector<float>>(std::move(keys.value().values)), components, type, false);
         json sampler = {{"input", input}, {"interpolation", interpolation}, {"output", output}};
         json channel = {{"sampler", samplers.size()}, {"target", {{"node", track_nodes_[track - clip_.tracks.data()]}, {"path", pathName(track->path)}}}};
         if (a.source != nullptr && track->source_animation == a.source_index && track->source_channel >= 0) {
@@ -418,9 +433,8 @@ class Writer {
     else document_["accessors"] = accessors_;
     if (views_.empty()) document_.erase("bufferViews");
     else document_["bufferViews"] = views_;
-    std::string& bin = binary_.bytes();
-    bin.append((4 - bin.size() % 4) % 4, '\0');
-    if (bin.empty()) {
+    binary_.align();
+    if (binary_.size() == 0) {
       document_.erase("buffers");
       return;
     }
@@ -431,10 +445,10 @@ class Writer {
         if (first.contains(key)) buffer[key] = first[key];
       }
     }
-    buffer["byteLength"] = bin.size();
+    buffer["byteLength"] = binary_.size();
     if (!options_.binary) {
       if (options_.embed || options_.output_path == "-") {
-        buffer["uri"] = "data:application/octet-stream;base64," + base64Encode(bin);
+        buffer["uri"] = "data:application/octet-stream;base64," + base64Encode(binary_.joined());
       } else {
         buffer["uri"] = percentEncodePath(binName());
       }
@@ -442,38 +456,21 @@ class Writer {
     document_["buffers"] = json::array({buffer});
   }
 
-  // At most what the output's binary can hold: every track's keys as float32, plus what the
-  // base asset's buffers can contribute, plus alignment.
-  size_t binarySizeBound() const {
-    size_t size = 0;
-    for (const GltfKeys& k : keys_) size += 4 * (k.times->size() + k.values.size()) + 8;
-    if (keys_.empty()) {
-      for (const Track& t : clip_.tracks) {
-        size += 4 * t.times.size() + 16 * (t.rotations.size() + t.rotation_in_tangents.size() + t.rotation_out_tangents.size()) +
-                4 * (t.values.size() + t.in_tangents.size() + t.out_tangents.size()) + 8;
-      }
-    }
-    if (base_ != nullptr) {
-      for (const SharedBytes& buffer : base_->buffers) size += buffer.size() + 4;
-    }
-    return size;
-  }
-
   std::string binName() const {
     return std::filesystem::path(options_.output_path).stem().string() + ".bin";
   }
 
   std::vector<OutputFile> files() {
-    std::string& bin = binary_.bytes();  // padded by finishBuffers
-    std::vector<OutputFile> out;  // filled by moving: a braced list would copy the binary
+    const size_t bin_size = binary_.size();  // padded by finishBuffers
+    std::vector<OutputFile> out;
     if (options_.binary) {
-      out.push_back({options_.output_path, makeGlbHead(document_.dump(), bin.size()), std::move(bin)});
+      out.push_back({options_.output_path, makeGlbHead(document_.dump(), bin_size), binary_.takePieces()});
       return out;
     }
-    const bool separate_bin = !bin.empty() && !options_.embed && options_.output_path != "-";
+    const bool separate_bin = bin_size > 0 && !options_.embed && options_.output_path != "-";
     if (separate_bin) {
       const std::filesystem::path path = std::filesystem::path(options_.output_path).parent_path() / binName();
-      out.push_back({path.string(), std::move(bin), {}});
+      out.push_back({path.string(), {}, binary_.takePieces()});
     }
     out.push_back({options_.output_path, document_.dump(2) + "\n"});
     return out;

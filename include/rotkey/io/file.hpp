@@ -28,7 +28,8 @@ Result<SharedBytes> readInputShared(const std::string& path);
 struct OutputFile {
   std::string path;
   std::string bytes;
-  std::string tail = {};  // written after bytes: a GLB's BIN chunk, kept apart so it is not copied
+  // Written after bytes, piece by piece: a GLB's BIN chunk, as the encoded keys it is made of.
+  std::vector<SharedBytes> tail = {};
 };
 
 // Writes every output: a file (new, or existing through any symlinks) goes to a temporary file
