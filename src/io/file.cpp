@@ -167,17 +167,25 @@ Result<std::vector<unsigned char>> readInputBytes(const std::string& path) {
   return readInputAs<std::vector<unsigned char>>(path);
 }
 
+void SharedBytes::doneWith(const unsigned char* begin, size_t size) const {
+  if (!mapped_) return;  // anonymous memory would come back as zeros
+  const uintptr_t page = static_cast<uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const uintptr_t first = (reinterpret_cast<uintptr_t>(begin) + page - 1) & ~(page - 1);
+  const uintptr_t last = (reinterpret_cast<uintptr_t>(begin) + size) & ~(page - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_DONTNEED);
+}
+
 Result<SharedBytes> readInputShared(const std::string& path) {
   if (path != "-") {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     struct stat info {};
     if (fd >= 0 && ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0) {
       const size_t size = static_cast<size_t>(info.st_size);
-      void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+      void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
       ::close(fd);
       if (mapped != MAP_FAILED) {
         std::shared_ptr<const void> owner(mapped, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
-        return SharedBytes(std::move(owner), static_cast<const unsigned char*>(mapped), size);
+        return SharedBytes(std::move(owner), static_cast<const unsigned char*>(mapped), size, true);
       }
     } else if (fd >= 0) {
       ::close(fd);

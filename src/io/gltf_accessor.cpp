@@ -79,7 +79,7 @@ size_t arraySize(const json& document, const char* key) {
 // The bytes of bufferView `view_index`, checked against its buffer.
 Result<const unsigned char*> viewBytes(const json& document, const std::vector<SharedBytes>& buffers,
                                        size_t view_index, const std::string& where, uint64_t* length,
-                                       uint64_t* stride) {
+                                       uint64_t* stride, const SharedBytes** buffer = nullptr) {
   const json& view = document["bufferViews"][view_index];
   const std::string name = "bufferView " + std::to_string(view_index);
   size_t buffer_index = 0;
@@ -94,6 +94,7 @@ Result<const unsigned char*> viewBytes(const json& document, const std::vector<S
     return invalidInput(where, name + " (bytes " + std::to_string(offset) + " to " + std::to_string(offset + *length) +
                                    ") runs past the end of buffer " + std::to_string(buffer_index) + " (" + std::to_string(size) + " bytes)");
   }
+  if (buffer != nullptr) *buffer = &buffers[buffer_index];
   return buffers[buffer_index].data() + offset;
 }
 
@@ -145,7 +146,8 @@ Result<AccessorValues> readAccessor(const json& document, const std::vector<Shar
       return invalidInput(where, name + " names bufferView " + view_it->dump() + ", which does not exist");
     }
     uint64_t length = 0, stride = 0;
-    Result<const unsigned char*> bytes = viewBytes(document, buffers, view_index, where, &length, &stride);
+    const SharedBytes* buffer = nullptr;
+    Result<const unsigned char*> bytes = viewBytes(document, buffers, view_index, where, &length, &stride, &buffer);
     if (!bytes.ok()) return bytes.status();
     if (stride == 0) stride = element;
     if (stride < element || stride % csize != 0) {
@@ -161,6 +163,7 @@ Result<AccessorValues> readAccessor(const json& document, const std::vector<Shar
     if (out.component_type == kFloat && !sparse) {
       out.floats = base;
       out.stride = stride;
+      out.buffer = buffer;
       return out;
     }
     out.values.resize(out.count * out.components);

@@ -39,6 +39,12 @@ struct AccessorValues {
   std::vector<double> values;             // decoded, unless `floats` is set
   const unsigned char* floats = nullptr;  // FLOAT, not sparse: element 0 in the buffer
   uint64_t stride = 0;                    // bytes from one element of `floats` to the next
+  const SharedBytes* buffer = nullptr;    // where `floats` lie
+
+  // The caller has what it needs of the elements: see SharedBytes::doneWith.
+  void doneWith() const {
+    if (floats != nullptr) buffer->doneWith(floats, (count - 1) * stride + sizeof(float) * components);
+  }
 
   // Element k's components into out[0..components).
   void element(size_t k, double* out) const {

@@ -268,7 +268,8 @@ class AnimationReader {
   }
 
   // The output half of readSampler, for a track whose times are read.
-  Status readValues(const json& sampler, const std::string& where, Track& track) {
+  // `done_with_values`: tell the buffer the values are read (see AccessorValues::doneWith).
+  Status readValues(const json& sampler, const std::string& where, Track& track, bool done_with_values = false) {
     const bool cubic = track.interpolation == Interpolation::kCubicSpline;
     const size_t keys = track.times.size();
     const bool rotation = track.path == Path::kRotation;
@@ -295,7 +296,11 @@ class AnimationReader {
       return invalidInput(where + ".output", "accessor has " + std::to_string(elements) + " elements, input has " + std::to_string(keys) + (cubic ? " keys (CUBICSPLINE needs 3 per key)" : ""));
     }
     track.storage = std::string(type) + " " + componentTypeName(output.value().component_type) + (output.value().normalized ? " normalized" : "");
-    if (rotation && !cubic) return readRotations(output.value(), where, track);
+    if (rotation && !cubic) {
+      Status read = readRotations(output.value(), where, track);
+      if (read.ok() && done_with_values) output.value().doneWith();
+      return read;
+    }
     const std::vector<double> v = output.value().decoded();
     if (rotation) {  // CUBICSPLINE: Hermite runs on the components as stored, so no key is normalised
       track.format = RotationFormat{Representation::kQuaternion, {}};
@@ -455,10 +460,11 @@ Status readDeferredKeys(const GltfAsset& asset, Track& track) {
   if (!times.ok()) return times.status();
   Status read = AnimationReader::readTimes(times.value(), where, track);
   if (!read.ok()) return read;
+  times.value().doneWith();
   Clip unused_clip;
   std::vector<GltfAsset::PassThrough> unused_pass_through;
   AnimationReader reader(asset, unused_clip, unused_pass_through, false);
-  return reader.readValues(sampler, where, track);
+  return reader.readValues(sampler, where, track, /*done_with_values=*/true);
 }
 
 size_t nodeCount(const GltfAsset& asset) {
