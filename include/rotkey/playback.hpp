@@ -30,6 +30,8 @@ class RotationCurve {
   explicit RotationCurve(const Track& track);
   // The track's keys played with another interpolation (what resample --method means).
   RotationCurve(const Track& track, Interpolation interpolation);
+  // The same with the track's rotations handed over as `keys` (made sign-continuous in place).
+  RotationCurve(const Track& track, Interpolation interpolation, std::vector<Quat> keys);
   // A curve keeps a reference to its track: a temporary would leave it dangling.
   explicit RotationCurve(Track&&) = delete;
   RotationCurve(Track&&, Interpolation) = delete;

@@ -66,5 +66,9 @@ struct ResampledTrack {
 // quarter points of every output segment. Translation, scale and weights are sampled with
 // their own interpolation and written linear (step stays step).
 ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid, const ResampleOptions& options);
+// The same for a track done with once resampled: its rotations become the curve's keys, made
+// sign-continuous where they are instead of in a copy. `track` keeps its other members and
+// loses its rotations.
+ResampledTrack resampleTrack(Track&& track, const std::vector<double>& grid, const ResampleOptions& options);
 
 }  // namespace rotkey

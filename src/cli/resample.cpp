@@ -157,7 +157,8 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
         read_errors[n] = io::readDeferredKeys(*input.asset, track);
         if (!read_errors[n].ok()) continue;
       }
-      results[n] = resampleTrack(track, grids.at(animationKey(track)), resample_options);
+      // Its rotations become the curve's keys; the rest of the track stays for what follows.
+      results[n] = resampleTrack(std::move(track), grids.at(animationKey(track)), resample_options);
       if (!encoded.empty()) {
         Result<io::GltfKeys> keys = io::encodeGltfKeys(results[n].track, &shared_times.at(animationKey(track)));
         if (keys.ok()) encoded[n] = std::move(keys).value();

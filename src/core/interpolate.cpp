@@ -28,9 +28,11 @@ Quat nlerp(const Quat& a, const Quat& b, double u) {
 
 int makeSignsContinuous(std::vector<Quat>& keys) {
   int negated = 0;
-  for (size_t k = 1; k < keys.size(); ++k) {
-    if (quatDot(keys[k - 1], keys[k]) < 0) {
-      keys[k] = -keys[k];
+  const size_t n = keys.size();
+  Quat* q = keys.data();
+  for (size_t k = 1; k < n; ++k) {
+    if (quatDot(q[k - 1], q[k]) < 0) {
+      q[k] = -q[k];
       ++negated;
     }
   }

@@ -49,7 +49,10 @@ SegmentPosition locate(const std::vector<double>& times, double t, size_t* hint)
 RotationCurve::RotationCurve(const Track& track) : RotationCurve(track, track.interpolation) {}
 
 RotationCurve::RotationCurve(const Track& track, Interpolation interpolation)
-    : track_(track), interpolation_(interpolation), keys_(track.rotations) {
+    : RotationCurve(track, interpolation, track.rotations) {}
+
+RotationCurve::RotationCurve(const Track& track, Interpolation interpolation, std::vector<Quat> keys)
+    : track_(track), interpolation_(interpolation), keys_(std::move(keys)) {
   if (interpolation == Interpolation::kCubicSpline) return;  // plays components as stored
   sign_flips_ = makeSignsContinuous(keys_);
   if (interpolation == Interpolation::kBezier) {

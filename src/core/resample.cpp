@@ -202,13 +202,13 @@ void appendSplit(const RotationCurve& curve, double t0, double t1, KeySequence& 
 }
 
 // The report's sign flips, and warnings about keys near gimbal lock or half a turn apart.
-void inspectInput(const Track& track, const Method method, ResampleReport& report) {
+void inspectInput(const Track& track, const std::vector<Quat>& keys, const Method method, ResampleReport& report) {
   if (track.format.representation == Representation::kEuler ||
       track.format.representation == Representation::kHeadingPitchRoll) {
     double nearest = kPi;
     for (size_t k = 0; k < track.keyCount(); ++k) {
       double p[3];
-      nearest = std::min(nearest, parametersFromQuat(track.format, track.rotations[k], nullptr, p));
+      nearest = std::min(nearest, parametersFromQuat(track.format, keys[k], nullptr, p));
     }
     if (nearest < kGimbalWarningRad) {
       report.warnings.push_back("an input key is " + formatNumberShort(nearest * 180 / kPi) + " deg from gimbal lock in its Euler order");
@@ -220,15 +220,18 @@ void inspectInput(const Track& track, const Method method, ResampleReport& repor
   // for short-path methods, the first half turn: 2·acos|dot| > π − 1e-6 without the
   // arccosine, |dot| < sin(0.5e-6).
   const double half_turn_dot = short_path ? std::sin(0.5e-6) : -1;
-  bool half_turn_found = false;
-  for (size_t k = 0; k + 1 < track.keyCount(); ++k) {
-    const double dot = quatDot(track.rotations[k], track.rotations[k + 1]);
-    if (dot < 0) ++report.sign_flips_fixed;
-    if (!half_turn_found && std::fabs(dot) < half_turn_dot) {
-      half_turn_found = true;
-      report.warnings.push_back("keys " + std::to_string(k) + " and " + std::to_string(k + 1) +
-                                " are 180 deg apart: the direction of the short path between them is undefined");
-    }
+  const size_t n = keys.size();
+  size_t half_turn = n;  // the first key of the first such pair
+  int flips = 0;
+  for (size_t k = 0; k + 1 < n; ++k) {
+    const double dot = quatDot(keys[k], keys[k + 1]);
+    flips += dot < 0;
+    if (std::fabs(dot) < half_turn_dot && half_turn == n) half_turn = k;
+  }
+  report.sign_flips_fixed = flips;
+  if (half_turn < n) {
+    report.warnings.push_back("keys " + std::to_string(half_turn) + " and " + std::to_string(half_turn + 1) +
+                              " are 180 deg apart: the direction of the short path between them is undefined");
   }
 }
 
@@ -283,14 +286,15 @@ std::vector<double> uniformGrid(double first, double last, double fps) {
   return grid;
 }
 
-ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid, const ResampleOptions& options) {
-  if (track.path != Path::kRotation) return resampleValues(track, grid, options.method);
+namespace {
 
-  const RotationCurve curve(track, interpolationOf(options.method, track));
+// `rotations`: the track's (its own are not read).
+ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations, const std::vector<double>& grid, const ResampleOptions& options) {
   ResampledTrack out;
   ResampleReport& report = out.report;
   report.keys_in = track.keyCount();
-  inspectInput(track, options.method, report);
+  inspectInput(track, rotations, options.method, report);
+  const RotationCurve curve(track, interpolationOf(options.method, track), std::move(rotations));
 
   const bool step = curve.interpolation() == Interpolation::kStep;
   // The check points of the intervals the tolerance refinement accepted, in order: these
@@ -432,6 +436,20 @@ ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid
   report.keys_out = result.keyCount();
   out.track = std::move(result);
   return out;
+}
+
+}  // namespace
+
+ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid, const ResampleOptions& options) {
+  if (track.path != Path::kRotation) return resampleValues(track, grid, options.method);
+  return resampleRotations(track, track.rotations, grid, options);
+}
+
+ResampledTrack resampleTrack(Track&& track, const std::vector<double>& grid, const ResampleOptions& options) {
+  if (track.path != Path::kRotation) return resampleValues(track, grid, options.method);
+  std::vector<Quat> keys = std::move(track.rotations);
+  track.rotations.clear();
+  return resampleRotations(track, std::move(keys), grid, options);
 }
 
 }  // namespace rotkey
