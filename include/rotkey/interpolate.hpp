@@ -11,7 +11,8 @@ namespace rotkey {
 
 // Spherical linear interpolation on the short path, a·(a⁻¹b)^u with b's sign matched to a.
 // Any u (u < 0 or u > 1 extrapolates along the same great circle). Accurate at 0° (no 0/0)
-// and at 180° (the angle comes from atan2, not acos).
+// and at 180° (the angle comes from atan2, not acos). Keys up to 120° apart, with u in
+// [−2, 3], are weighed by slerpWeights instead; unit keys give a unit result to rounding.
 Quat slerp(const Quat& a, const Quat& b, double u);
 // Normalised linear interpolation on the short path.
 Quat nlerp(const Quat& a, const Quat& b, double u);

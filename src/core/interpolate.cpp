@@ -10,10 +10,11 @@ Quat slerp(const Quat& a, const Quat& b, double u) {
   const double dot = quatDot(a, b);
   const Quat bb = dot < 0 ? -b : b;
   const double c = std::fabs(dot);
-  // Keys up to 120° apart, the common case: the weighted sum, with no trigonometry.
+  // Keys up to 120° apart, the common case: the weighted sum, with no trigonometry, and unit
+  // to rounding for unit keys without normalising.
   if (c >= kSlerpWeightMinCos && u >= kSlerpWeightMinU && u <= kSlerpWeightMaxU) {
     const SlerpWeights w = slerpWeights(c, u);
-    return quatNormalize(a * w.a + bb * w.b);
+    return a * w.a + bb * w.b;
   }
   // Farther, or extrapolating farther: a⁻¹b is the relative rotation; its power by u via log/exp stays accurate for tiny angles
   // (quatExp's series) and at 180° (quatLog's atan2).

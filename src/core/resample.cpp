@@ -359,8 +359,15 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       }
     } else {
       for (size_t k = 1; k < grid.size(); ++k) {
-        if (too_wide(grid[k - 1], grid[k])) ++report.segments_split;
-        appendSplit(curve, grid[k - 1], grid[k], dense, 0, options.float32_times, too_far);
+        const bool wide = too_wide(grid[k - 1], grid[k]);
+        if (wide) ++report.segments_split;
+        if (!wide && !options.tolerance_rad) {
+          // What appendSplit would do once too_far said no, without asking it again.
+          dense.times.push_back(grid[k]);
+          dense.values.push_back(matchSign(dense.values.back(), sampleGrid(curve, grid[k])));
+        } else {
+          appendSplit(curve, grid[k - 1], grid[k], dense, 0, options.float32_times, too_far);
+        }
       }
     }
   }
