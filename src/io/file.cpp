@@ -176,7 +176,10 @@ void SharedBytes::doneWith(const unsigned char* begin, size_t size) const {
 }
 
 Result<SharedBytes> readInputShared(const std::string& path) {
-  if (path != "-") {
+  struct stat named {};
+  // Only a regular file is opened here: opening a named pipe to look at it would take its
+  // writer's first bytes, or block, before readInputBytes opens it again.
+  if (path != "-" && ::stat(path.c_str(), &named) == 0 && S_ISREG(named.st_mode)) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     struct stat info {};
     if (fd >= 0 && ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0) {

@@ -253,3 +253,25 @@ def test_a_grid_too_large_to_hold_is_refused_before_any_allocation(tmp_path):
     code, _, err = run("-q", "resample", source, "-o", tmp_path / "o.glb", "--fps", "0.00001")
     assert (code, err) == (0, "")
     assert_no_new_errors(validate(tmp_path / "o.glb")[str(tmp_path / "o.glb")])
+
+
+def test_a_glb_from_a_named_pipe_or_standard_input_resamples_as_the_file_does(tmp_path):
+    # Regular files are mapped; a named pipe must be read once, as it is, and standard input too.
+    import threading
+    source = os.path.join(DATA, "bevy", "Fox.glb")
+    from_file = tmp_path / "file.glb"
+    code, _, err = run("resample", source, "-o", from_file, "--fps", "30")
+    assert code == 0, err
+    fifo = tmp_path / "in.glb"
+    os.mkfifo(fifo)
+    feeder = threading.Thread(target=lambda: open(fifo, "wb").write(open(source, "rb").read()))
+    feeder.start()
+    from_pipe = tmp_path / "pipe.glb"
+    code, _, err = run("resample", fifo, "-o", from_pipe, "--fps", "30")
+    feeder.join(timeout=60)
+    assert code == 0, err
+    from_stdin = tmp_path / "stdin.glb"
+    code, _, err = run("resample", "-", "--from", "glb", "-o", from_stdin, "--fps", "30", stdin=open(source, "rb").read())
+    assert code == 0, err
+    assert from_pipe.read_bytes() == from_file.read_bytes() == from_stdin.read_bytes()
+    validate(from_file)
