@@ -5,16 +5,13 @@
 namespace rotkey {
 
 // Slerp of unit quaternions a, b with a·b = cos φ is (sin((1−u)φ)·a + sin(uφ)·b) / sin φ.
-// sin(uφ)/sin φ, the weight of b, for cos φ in [kSlerpWeightMinCos, 1] and u in
-// [kSlerpWeightMinU, kSlerpWeightMaxU], from the hypergeometric series (it continues
+// Its two weights, of a and of b, for cos φ in [kSlerpWeightMinCos, 1] and u in
+// [kSlerpWeightMinU, kSlerpWeightMaxU], each from the hypergeometric series (it continues
 // U_{n−1}(cos φ) = sin(nφ)/sin φ to any n = u)
 //   sin(uφ)/sin φ = u · Σ_i c_i,  c_0 = 1,  c_i = c_{i−1} · (u² − i²)/(i(2i + 1)) · (cos φ − 1),
 // whose terms shrink by a factor (1 − cos φ)/2 or less once i > |u|: keys 10° apart need 4
-// terms, 120° apart 28. Agrees with the trigonometric form to within 2e-15.
-double slerpWeight(double cos_angle, double u);
-
-// Both weights of slerp(a, b, u), of a and of b: slerpWeight(cos φ, 1 − u) and
-// slerpWeight(cos φ, u) in one loop, whose two chains of products overlap.
+// terms, 120° apart 28. Both series run in one loop, so their chains of products overlap.
+// Agrees with the trigonometric form to within 2e-15.
 struct SlerpWeights {
   double a, b;
 };

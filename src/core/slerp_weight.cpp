@@ -6,7 +6,7 @@ namespace rotkey {
 namespace {
 
 // 1 / (i(2i + 1)): the series' denominators, so that a term costs multiplications only.
-constexpr int kMaxTerms = 40;  // the worst case, cos φ = 0.5, needs 27
+constexpr int kMaxTerms = 40;  // the worst case, cos φ = 0.5 and u = 3, needs 28
 struct Reciprocals {
   double value[kMaxTerms + 1];
   constexpr Reciprocals() : value() {
@@ -17,24 +17,13 @@ constexpr Reciprocals kReciprocals;
 
 }  // namespace
 
-double slerpWeight(double cos_angle, double u) {
-  const double d = cos_angle - 1;
-  const double u2 = u * u;
-  double term = 1, sum = 1;
-  // Stop once a term is below a tenth of the last place of a weight near 1: from there on
-  // every term is smaller than the one before.
-  for (int i = 1; i <= kMaxTerms && std::fabs(term) > 1e-17; ++i) {
-    term *= (u2 - static_cast<double>(i) * i) * kReciprocals.value[i] * d;
-    sum += term;
-  }
-  return u * sum;
-}
-
 SlerpWeights slerpWeights(double cos_angle, double u) {
   const double d = cos_angle - 1;
   const double v = 1 - u;
   const double u2 = u * u, v2 = v * v;
   double term_u = 1, sum_u = 1, term_v = 1, sum_v = 1;
+  // Stop once both terms are below a tenth of the last place of a weight near 1: from there on
+  // every term is smaller than the one before.
   for (int i = 1; i <= kMaxTerms && (std::fabs(term_u) > 1e-17 || std::fabs(term_v) > 1e-17); ++i) {
     const double step = kReciprocals.value[i] * d, square = static_cast<double>(i) * i;
     term_u *= (u2 - square) * step;

@@ -17,21 +17,23 @@ TEST(SlerpWeight, IsTheRatioOfSinesOverTheWholeRangeOfTheSeries) {
   // φ from 1e-6 rad to the 60° where slerp stops using the series; u across its whole range.
   for (double phi : {1e-6, 1e-3, 0.01, 0.1, 0.3, 0.6, 0.9, 1.0, std::acos(kSlerpWeightMinCos)}) {
     for (double u = kSlerpWeightMinU; u <= kSlerpWeightMaxU; u += 1.0 / 64) {
-      EXPECT_NEAR(slerpWeight(std::cos(phi), u), std::sin(u * phi) / std::sin(phi), 2e-15) << "phi " << phi << " u " << u;
-      const SlerpWeights both = slerpWeights(std::cos(phi), u);
-      EXPECT_NEAR(both.a, std::sin((1 - u) * phi) / std::sin(phi), 2e-15);
-      EXPECT_NEAR(both.b, std::sin(u * phi) / std::sin(phi), 2e-15);
+      const SlerpWeights w = slerpWeights(std::cos(phi), u);
+      EXPECT_NEAR(w.a, std::sin((1 - u) * phi) / std::sin(phi), 2e-15) << "phi " << phi << " u " << u;
+      EXPECT_NEAR(w.b, std::sin(u * phi) / std::sin(phi), 2e-15) << "phi " << phi << " u " << u;
     }
   }
 }
 
 TEST(SlerpWeight, EndsAndEqualKeysAreExact) {
   for (double c : {1.0, 0.99, 0.7, kSlerpWeightMinCos}) {
-    EXPECT_EQ(slerpWeight(c, 0.0), 0.0);
-    EXPECT_NEAR(slerpWeight(c, 1.0), 1.0, 1e-16);
+    EXPECT_EQ(slerpWeights(c, 0.0).b, 0.0);
+    EXPECT_NEAR(slerpWeights(c, 0.0).a, 1.0, 1e-16);
+    EXPECT_EQ(slerpWeights(c, 1.0).a, 0.0);
+    EXPECT_NEAR(slerpWeights(c, 1.0).b, 1.0, 1e-16);
   }
-  // Equal keys: the weights are u and 1 − u, as the limit of sin(uφ)/sin φ says.
-  EXPECT_EQ(slerpWeight(1.0, 0.3), 0.3);
+  // Equal keys: the weights are 1 − u and u, as the limit of sin(uφ)/sin φ says.
+  EXPECT_EQ(slerpWeights(1.0, 0.3).b, 0.3);
+  EXPECT_EQ(slerpWeights(1.0, 0.3).a, 0.7);
 }
 
 TEST(SlerpWeight, SlerpAgreesOnBothSidesOfWhereTheSeriesStops) {
