@@ -184,12 +184,27 @@ Quat sampleGrid(const RotationCurve& curve, double t) {
   return curve.at(snapToKey(curve.track().times, firstKeyFrom(curve, t - keySnapSeconds(t)), t));
 }
 
-// Appends keys for (t0, t1], halving where `needs_split` says so.
+// Where appendSplit cuts (t0, t1): the middle, or for a chain of arcs the input key (a corner)
+// nearest the middle. A corner is where such a curve needs a key, and its time is one the
+// input could store: a midpoint rounded to float32 next to a fast turn misses the corner by
+// enough to leave the tolerance unmet.
+double splitTime(const RotationCurve& curve, double t0, double t1) {
+  const double middle = t0 + (t1 - t0) / 2;
+  if (!piecewiseGeodesic(curve)) return middle;
+  const auto [first, last] = keysInside(curve, t0, t1);
+  if (first == last) return middle;
+  const auto after = std::lower_bound(first, last, middle);
+  if (after == first) return *first;
+  if (after == last) return *(last - 1);
+  return *after - middle < middle - *(after - 1) ? *after : *(after - 1);
+}
+
+// Appends keys for (t0, t1], splitting where `needs_split` says so.
 template <typename NeedsSplit>
 void appendSplit(const RotationCurve& curve, double t0, double t1, KeySequence& out, int depth, bool float32_times,
                  const NeedsSplit& needs_split) {
   if (depth < 40 && t1 - t0 > kMinRefineSeconds && needs_split(t0, t1)) {
-    double tm = t0 + (t1 - t0) / 2;
+    double tm = splitTime(curve, t0, t1);
     if (float32_times) tm = static_cast<float>(tm);
     if (tm > t0 && tm < t1) {
       appendSplit(curve, t0, tm, out, depth + 1, float32_times, needs_split);

@@ -275,3 +275,19 @@ def test_a_glb_from_a_named_pipe_or_standard_input_resamples_as_the_file_does(tm
     assert code == 0, err
     assert from_pipe.read_bytes() == from_file.read_bytes() == from_stdin.read_bytes()
     validate(from_file)
+
+
+def test_a_fast_turn_late_in_a_clip_meets_the_tolerance(tmp_path):
+    # At 400 s float32 times are 3e-5 s apart: a refinement that halved the output interval
+    # would put its key that far from the corner of a 40° turn made within 1/128 s, 0.15° off.
+    # The keys' own times (exact in float32 here, as in any glTF input) are where it cuts.
+    times = 400 + np.arange(41) / 128
+    angles = np.radians(np.where(np.arange(41) > 20, 40.0, 0.0) + 0.1 * np.arange(41))
+    quats = Rotation.from_euler("z", angles[:, None]).as_quat()
+    asset, report, err = resample_json(tmp_path, [quaternion_track(times, quats)], "--fps", "60", "--tolerance", "0.1")
+    assert report[0]["warnings"] == [] and "not met" not in err
+    assert report[0]["max_error_deg"] <= 0.1
+    played = channel(asset)
+    reference = Slerp(times, Rotation.from_quat(quats))
+    worst = max(rotation_angle(sample(played, t), reference(t).as_quat()) for t in np.linspace(times[0], times[-1], 2001))
+    assert np.degrees(worst) <= 0.1 + 1e-4  # float32 storage of the keys
