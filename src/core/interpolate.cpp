@@ -16,8 +16,8 @@ Quat slerp(const Quat& a, const Quat& b, double u) {
     const SlerpWeights w = slerpWeights(c, u);
     return a * w.a + bb * w.b;
   }
-  // Farther, or extrapolating farther: a⁻¹b is the relative rotation; its power by u via log/exp stays accurate for tiny angles
-  // (quatExp's series) and at 180° (quatLog's atan2).
+  // Farther, or extrapolating farther: a⁻¹b is the relative rotation; its power by u via
+  // log/exp stays accurate for tiny angles (quatExp's series) and at 180° (quatLog's atan2).
   const Quat relative = quatMultiply(quatConjugate(a), bb);
   return quatNormalize(quatMultiply(a, quatPow(relative, u)));
 }

@@ -9,7 +9,6 @@
 #include "rotkey/reduce.hpp"
 #include "rotkey/refine.hpp"
 #include "rotkey/slerp_chain.hpp"
-#include "rotkey/track_stats.hpp"
 
 namespace rotkey {
 namespace {

@@ -378,7 +378,8 @@ class Writer {
         const size_t input = timesAccessor(keys.value().times);
         const char* type = track->path == Path::kRotation ? "VEC4" : (track->path == Path::kWeights ? "SCALAR" : "VEC3");
         const int components = track->path == Path::kRotation ? 4 : (track->path == Path::kWeights ? 1 : 3);
-        const size_t output = addFloatAccessor(std::make_shared<const std::vector<float>>(std::move(keys.value().values)), components, type, false);
+        auto values = std::make_shared<const std::vector<float>>(std::move(keys.value().values));
+        const size_t output = addFloatAccessor(std::move(values), components, type, false);
         json sampler = {{"input", input}, {"interpolation", interpolation}, {"output", output}};
         json channel = {{"sampler", samplers.size()}, {"target", {{"node", track_nodes_[track - clip_.tracks.data()]}, {"path", pathName(track->path)}}}};
         if (a.source != nullptr && track->source_animation == a.source_index && track->source_channel >= 0) {
