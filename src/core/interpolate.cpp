@@ -63,17 +63,9 @@ BezierControls bezierControls(const std::vector<double>& times, const std::vecto
 }
 
 Quat bezierPoint(const Quat& p0, const Quat& p1, const Quat& p2, const Quat& p3, double u) {
-  // The inner steps are not normalised: slerp of unit quaternions by the weights is unit to
-  // rounding, and the last step normalises once.
-  const auto step = [u](const Quat& a, const Quat& b) {
-    const double dot = quatDot(a, b);
-    const double c = std::fabs(dot);
-    if (c < kSlerpWeightMinCos) return slerp(a, b, u);
-    const SlerpWeights w = slerpWeights(c, u);
-    return a * w.a + (dot < 0 ? -b : b) * w.b;
-  };
-  const Quat q01 = step(p0, p1), q12 = step(p1, p2), q23 = step(p2, p3);
-  return quatNormalize(step(step(q01, q12), step(q12, q23)));
+  // Slerp by the weights is unit to rounding without normalising; the result is normalised once.
+  const Quat q01 = slerp(p0, p1, u), q12 = slerp(p1, p2, u), q23 = slerp(p2, p3, u);
+  return quatNormalize(slerp(slerp(q01, q12, u), slerp(q12, q23, u), u));
 }
 
 std::vector<Quat> squadControls(const std::vector<Quat>& keys) {

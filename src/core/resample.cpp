@@ -198,6 +198,12 @@ double splitTime(const RotationCurve& curve, double t0, double t1) {
   return *after - middle < middle - *(after - 1) ? *after : *(after - 1);
 }
 
+// Appends the intended curve at grid time t as the next key, its sign matched to the last one.
+void appendSample(const RotationCurve& curve, double t, KeySequence& out) {
+  out.times.push_back(t);
+  out.values.push_back(matchSign(out.values.back(), sampleGrid(curve, t)));
+}
+
 // Appends keys for (t0, t1], splitting where `needs_split` says so.
 template <typename NeedsSplit>
 void appendSplit(const RotationCurve& curve, double t0, double t1, KeySequence& out, int depth, bool float32_times,
@@ -211,8 +217,7 @@ void appendSplit(const RotationCurve& curve, double t0, double t1, KeySequence& 
       return;
     }
   }
-  out.times.push_back(t1);
-  out.values.push_back(matchSign(out.values.back(), sampleGrid(curve, t1)));
+  appendSample(curve, t1, out);
 }
 
 // The report's sign flips, and warnings about keys near gimbal lock or half a turn apart.
@@ -329,8 +334,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   dense.values.push_back(sampleGrid(curve, grid[0]));
   if (step) {
     for (size_t k = 1; k < grid.size(); ++k) {
-      dense.times.push_back(grid[k]);
-      dense.values.push_back(matchSign(dense.values.back(), sampleGrid(curve, grid[k])));
+      appendSample(curve, grid[k], dense);
     }
   } else {
     // glTF plays each segment on the short path: a curve turning 180° or more between two
@@ -376,9 +380,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
         const bool wide = too_wide(grid[k - 1], grid[k]);
         if (wide) ++report.segments_split;
         if (!wide && !options.tolerance_rad) {
-          // What appendSplit would do once too_far said no, without asking it again.
-          dense.times.push_back(grid[k]);
-          dense.values.push_back(matchSign(dense.values.back(), sampleGrid(curve, grid[k])));
+          appendSample(curve, grid[k], dense);  // what appendSplit does once too_far says no, without asking again
         } else {
           appendSplit(curve, grid[k - 1], grid[k], dense, 0, options.float32_times, too_far);
         }

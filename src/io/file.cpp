@@ -39,6 +39,18 @@ bool writeAll(int fd, const OutputFile& file) {
   return true;
 }
 
+// madvise for the pages of `page` bytes that lie wholly inside [data, data + size).
+void adviseWholePages(const void* data, size_t size, uintptr_t page, int advice) {
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + page - 1) & ~(page - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + size) & ~(page - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, advice);
+}
+
+// Asks the kernel to back [data, data + size) with 2 MiB pages where it can (transparent huge
+// pages): a buffer of hundreds of megabytes then costs hundreds of page faults instead of tens
+// of thousands. Call it before the memory is first touched; it changes nothing else.
+void adviseHugePages(const void* data, size_t size) { adviseWholePages(data, size, uintptr_t(2) << 20, MADV_HUGEPAGE); }
+
 // Reads everything left in fd into `bytes`, straight into its storage; `bytes` may come
 // presized (to the file's size plus one, so the end is seen without growing).
 template <typename Storage>
@@ -154,13 +166,6 @@ bool identifyInput(const std::string& path, struct stat* info) {
 
 }  // namespace
 
-void adviseHugePages(void* data, size_t size) {
-  constexpr uintptr_t kHugePage = uintptr_t(2) << 20;
-  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kHugePage - 1) & ~(kHugePage - 1);
-  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + size) & ~(kHugePage - 1);
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-}
-
 Result<std::string> readInput(const std::string& path) { return readInputAs<std::string>(path); }
 
 Result<std::vector<unsigned char>> readInputBytes(const std::string& path) {
@@ -169,10 +174,7 @@ Result<std::vector<unsigned char>> readInputBytes(const std::string& path) {
 
 void SharedBytes::doneWith(const unsigned char* begin, size_t size) const {
   if (!mapped_) return;  // anonymous memory would come back as zeros
-  const uintptr_t page = static_cast<uintptr_t>(::sysconf(_SC_PAGESIZE));
-  const uintptr_t first = (reinterpret_cast<uintptr_t>(begin) + page - 1) & ~(page - 1);
-  const uintptr_t last = (reinterpret_cast<uintptr_t>(begin) + size) & ~(page - 1);
-  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_DONTNEED);
+  adviseWholePages(begin, size, static_cast<uintptr_t>(::sysconf(_SC_PAGESIZE)), MADV_DONTNEED);
 }
 
 Result<SharedBytes> readInputShared(const std::string& path) {

@@ -160,24 +160,16 @@ Result<AccessorValues> readAccessor(const json& document, const std::vector<Shar
                                      std::to_string(view_index) + ", which has " + std::to_string(length));
     }
     const unsigned char* base = bytes.value() + offset;
-    if (out.component_type == kFloat && !sparse) {
+    if (out.component_type == kFloat && !sparse) {  // most of every file: read where it lies
       out.floats = base;
       out.stride = stride;
       out.buffer = buffer;
       return out;
     }
     out.values.resize(out.count * out.components);
-    if (out.component_type == kFloat) {
-      for (size_t k = 0; k < out.count; ++k) {
-        float element_values[16];
-        std::memcpy(element_values, base + k * stride, sizeof(float) * out.components);
-        for (int c = 0; c < out.components; ++c) out.values[k * out.components + c] = element_values[c];
-      }
-    } else {
-      for (size_t k = 0; k < out.count; ++k) {
-        for (int c = 0; c < out.components; ++c) {
-          out.values[k * out.components + c] = decode(base + k * stride + c * csize, out.component_type, out.normalized);
-        }
+    for (size_t k = 0; k < out.count; ++k) {
+      for (int c = 0; c < out.components; ++c) {
+        out.values[k * out.components + c] = decode(base + k * stride + c * csize, out.component_type, out.normalized);
       }
     }
   } else if (sparse) {

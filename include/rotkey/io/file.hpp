@@ -9,11 +9,6 @@
 
 namespace rotkey::io {
 
-// Asks the kernel to back [data, data + size) with 2 MiB pages where it can (transparent huge
-// pages): a buffer of hundreds of megabytes then costs hundreds of page faults instead of tens
-// of thousands. Call it before the memory is first touched; it changes nothing else.
-void adviseHugePages(void* data, size_t size);
-
 // "-" is standard input. Errors: kInvalidInput naming the reason (missing, a directory,
 // unreadable).
 Result<std::string> readInput(const std::string& path);

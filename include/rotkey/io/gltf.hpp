@@ -89,7 +89,7 @@ Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* share
 Result<std::shared_ptr<const std::vector<float>>> encodeGltfTimes(const std::vector<double>& seconds, const std::string& name);
 
 // writeGltf for tracks whose keys are encoded already: keys[n] are those of clip.tracks[n] (whose
-// own key vectors may then be empty). Each is released once copied into the output. When the
+// own key vectors may then be empty). They become the output's binary as they are. When the
 // writer is `base`'s only owner, it also releases the asset's buffers once it has copied what
 // the output keeps of them: then input and output are not both held in full.
 Result<std::vector<OutputFile>> writeGltf(const Clip& clip, std::vector<GltfKeys> keys, std::shared_ptr<GltfAsset> base,
