@@ -1,10 +1,12 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 #include "base64.hpp"
 #include "gltf_asset.hpp"
@@ -344,18 +346,30 @@ class Writer {
   }
 
   // One accessor for each distinct list of times: found by the shared list's address first,
-  // which spares comparing a long grid once per channel.
+  // which spares comparing a long grid once per channel, then by a hash of its content, so
+  // that lists which differ late are not compared from the start again and again.
   size_t timesAccessor(const std::shared_ptr<const std::vector<float>>& times) {
     if (auto it = times_by_address_.find(times.get()); it != times_by_address_.end()) return it->second;
-    auto it = times_by_value_.find(*times);
-    const size_t index = it != times_by_value_.end() ? it->second : addFloatAccessor(times, 1, "SCALAR", true);
-    if (it == times_by_value_.end()) times_by_value_.emplace(*times, index);
+    std::vector<std::pair<const std::vector<float>*, size_t>>& same_hash = times_by_hash_[hashTimes(*times)];
+    auto it = std::find_if(same_hash.begin(), same_hash.end(), [&](const auto& entry) { return *entry.first == *times; });
+    const size_t index = it != same_hash.end() ? it->second : addFloatAccessor(times, 1, "SCALAR", true);
+    if (it == same_hash.end()) same_hash.emplace_back(times.get(), index);
     times_by_address_.emplace(times.get(), index);
     times_held_.push_back(times);  // its address stays its own while it is a key
     return index;
   }
+  // Equal lists hash alike: 0 and −0 compare equal, so both hash as 0 (times are never NaN).
+  static uint64_t hashTimes(const std::vector<float>& times) {
+    uint64_t hash = 1469598103934665603ull;
+    for (float t : times) {
+      uint32_t bits = 0;
+      if (t != 0) std::memcpy(&bits, &t, sizeof bits);
+      hash = (hash ^ bits) * 1099511628211ull;
+    }
+    return hash;
+  }
   std::map<const std::vector<float>*, size_t> times_by_address_;
-  std::map<std::vector<float>, size_t> times_by_value_;
+  std::unordered_map<uint64_t, std::vector<std::pair<const std::vector<float>*, size_t>>> times_by_hash_;
   std::vector<std::shared_ptr<const std::vector<float>>> times_held_;
 
   // The keys of track n: given to the writer, or encoded now (one track's at a time).
