@@ -41,6 +41,20 @@ struct BezierControls {
 };
 // Precondition: times strictly increasing, keys.size() == times.size() >= 1.
 BezierControls bezierControls(const std::vector<double>& times, const std::vector<Quat>& keys);
+// The controls (a_i, b_i) of key i alone, as bezierControls computes them: they depend on keys
+// i−1, i and i+1 only, so a curve sampled in a few segments needs only their keys' controls.
+struct KeyControls {
+  Quat a, b;
+};
+KeyControls bezierKeyControls(const std::vector<double>& times, const std::vector<Quat>& keys, size_t i);
+// For each segment k (from key k to key k+1), an upper bound of the angle the Bézier segment
+// turns, from the keys alone: θ_k + 2α + 2β, with θ_j bounding the angle from key j to j+1,
+// α = |q_k a_k| ≤ max(θ_{k−1}·h_k/h_{k−1}, θ_k)/3 and β = |b_{k+1} q_{k+1}| ≤
+// max(θ_k, θ_{k+1}·h_k/h_{k+1})/3 (Double moves by the ratio of the intervals, Bisect stays
+// inside a ball holding both its points, the control a third of the way). The ball must be
+// convex and Bisect's points within a quarter turn of each other, so where a max reaches 90°
+// there is no such bound: +inf. keys.size() − 1 entries (none for fewer than two keys).
+std::vector<double> bezierTurnBoundsFromKeys(const std::vector<double>& times, const std::vector<Quat>& keys);
 // de Casteljau with slerp on (p0, p1, p2, p3), u in [0, 1].
 Quat bezierPoint(const Quat& p0, const Quat& p1, const Quat& p2, const Quat& p3, double u);
 

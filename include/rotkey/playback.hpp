@@ -5,6 +5,7 @@
 // value holds.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "rotkey/interpolate.hpp"
@@ -53,9 +54,19 @@ class RotationCurve {
  private:
   const Track& track_;
   Interpolation interpolation_;
+  // The Bézier controls of key k, computed when a segment first needs them and kept for the
+  // last few keys asked for (sampling moves forward): a curve sampled at its own keys, or
+  // whose turn its keys bound, needs none, and no array of them is ever held.
+  const KeyControls& bezierControlsOf(size_t k) const;
+
   std::vector<Quat> keys_;     // sign-continuous
-  std::vector<Quat> first_;    // Bézier a_i or squad s_i
-  std::vector<Quat> second_;   // Bézier b_i
+  std::vector<Quat> squad_controls_;  // s_i
+  std::vector<double> bezier_turn_bounds_;  // bezierTurnBoundsFromKeys
+  struct CachedControls {
+    size_t key = static_cast<size_t>(-1);
+    KeyControls controls;
+  };
+  mutable std::array<CachedControls, 8> bezier_cache_;  // key k in slot k % 8
   int sign_flips_ = 0;
   mutable size_t hint_ = 0;    // segment of the last sample (a curve is used by one thread)
   mutable size_t locate_hint_ = 0;  // the same for locate()

@@ -1,6 +1,8 @@
 #include "rotkey/interpolate.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "rotkey/slerp_weight.hpp"
 
@@ -42,24 +44,51 @@ int makeSignsContinuous(std::vector<Quat>& keys) {
 
 BezierControls bezierControls(const std::vector<double>& times, const std::vector<Quat>& keys) {
   const size_t n = keys.size();
-  BezierControls c{std::vector<Quat>(n, identityQuat()), std::vector<Quat>(n, identityQuat())};
-  if (n == 1) {
-    c.a[0] = c.b[0] = keys[0];
-    return c;
+  BezierControls c{std::vector<Quat>(n), std::vector<Quat>(n)};
+  for (size_t i = 0; i < n; ++i) {
+    const KeyControls k = bezierKeyControls(times, keys, i);
+    c.a[i] = k.a;
+    c.b[i] = k.b;
   }
-  for (size_t i = 1; i + 1 < n; ++i) {
-    const double h_before = times[i] - times[i - 1];
-    const double h_after = times[i + 1] - times[i];
-    const Quat doubled = slerp(keys[i - 1], keys[i], 1 + h_after / h_before);
-    const Quat bisected = slerp(doubled, keys[i + 1], 0.5);
-    c.a[i] = slerp(keys[i], bisected, 1.0 / 3.0);
-    c.b[i] = slerp(keys[i], c.a[i], -h_before / h_after);
-  }
-  c.a[0] = slerp(keys[0], keys[1], 1.0 / 3.0);
-  c.b[n - 1] = slerp(keys[n - 1], keys[n - 2], 1.0 / 3.0);
-  c.b[0] = keys[0];
-  c.a[n - 1] = keys[n - 1];
   return c;
+}
+
+KeyControls bezierKeyControls(const std::vector<double>& times, const std::vector<Quat>& keys, size_t i) {
+  const size_t n = keys.size();
+  if (n == 1) return {keys[0], keys[0]};
+  if (i == 0) return {slerp(keys[0], keys[1], 1.0 / 3.0), keys[0]};
+  if (i + 1 == n) return {keys[n - 1], slerp(keys[n - 1], keys[n - 2], 1.0 / 3.0)};
+  const double h_before = times[i] - times[i - 1];
+  const double h_after = times[i + 1] - times[i];
+  const Quat doubled = slerp(keys[i - 1], keys[i], 1 + h_after / h_before);
+  const Quat bisected = slerp(doubled, keys[i + 1], 0.5);
+  const Quat a = slerp(keys[i], bisected, 1.0 / 3.0);
+  return {a, slerp(keys[i], a, -h_before / h_after)};
+}
+
+std::vector<double> bezierTurnBoundsFromKeys(const std::vector<double>& times, const std::vector<Quat>& keys) {
+  const size_t n = keys.size();
+  if (n < 2) return {};
+  // A quarter turn of rotation is an eighth of the 4-D circle: Bisect's points are then less
+  // than a quarter circle apart, so it takes them as they are, between them. The margin
+  // covers rounding in the keys' own slerps.
+  constexpr double kMaxReach = kPi / 2 * (1 - 1e-9);
+  std::vector<double> bounds(n - 1);
+  // θ_{k−1}, θ_k and θ_{k+1}, moved along as k goes.
+  double before = 0, chord = angularDistanceUpperBound(keys[0], keys[1]), after = 0;
+  for (size_t k = 0; k + 1 < n; ++k) {
+    if (k + 2 < n) after = angularDistanceUpperBound(keys[k + 1], keys[k + 2]);
+    const double h = times[k + 1] - times[k];
+    double out_reach = chord;  // 3α: the farther of Double's and Bisect's second point from q_k
+    if (k > 0) out_reach = std::max(out_reach, before * (h / (times[k] - times[k - 1])));
+    double in_reach = chord;   // 3β, the same seen from q_{k+1}
+    if (k + 2 < n) in_reach = std::max(in_reach, after * (h / (times[k + 2] - times[k + 1])));
+    bounds[k] = out_reach >= kMaxReach || in_reach >= kMaxReach ? std::numeric_limits<double>::infinity()
+                                                                 : chord + 2.0 / 3.0 * (out_reach + in_reach);
+    before = chord;
+    chord = after;
+  }
+  return bounds;
 }
 
 Quat bezierPoint(const Quat& p0, const Quat& p1, const Quat& p2, const Quat& p3, double u) {

@@ -56,12 +56,19 @@ RotationCurve::RotationCurve(const Track& track, Interpolation interpolation, st
   if (interpolation == Interpolation::kCubicSpline) return;  // plays components as stored
   sign_flips_ = makeSignsContinuous(keys_);
   if (interpolation == Interpolation::kBezier) {
-    BezierControls controls = bezierControls(track.times, keys_);
-    first_ = std::move(controls.a);
-    second_ = std::move(controls.b);
+    bezier_turn_bounds_ = bezierTurnBoundsFromKeys(track.times, keys_);
   } else if (interpolation == Interpolation::kSquad) {
-    first_ = squadControls(keys_);
+    squad_controls_ = squadControls(keys_);
   }
+}
+
+const KeyControls& RotationCurve::bezierControlsOf(size_t k) const {
+  CachedControls& slot = bezier_cache_[k % bezier_cache_.size()];
+  if (slot.key != k) {
+    slot.controls = bezierKeyControls(track_.times, keys_, k);
+    slot.key = k;
+  }
+  return slot.controls;
 }
 
 double RotationCurve::segmentTurnBound(size_t k) const {
@@ -70,8 +77,12 @@ double RotationCurve::segmentTurnBound(size_t k) const {
     case Interpolation::kStep: return 0;
     case Interpolation::kSlerp:
     case Interpolation::kNlerp: return angularDistanceUpperBound(keys_[k], keys_[k + 1]);
-    case Interpolation::kBezier:
-      return angularDistanceUpperBound(keys_[k], first_[k]) + angularDistanceUpperBound(first_[k], second_[k + 1]) + angularDistanceUpperBound(second_[k + 1], keys_[k + 1]);
+    case Interpolation::kBezier: {
+      if (bezier_turn_bounds_[k] < std::numeric_limits<double>::infinity()) return bezier_turn_bounds_[k];
+      const Quat& a = bezierControlsOf(k).a;
+      const Quat& b = bezierControlsOf(k + 1).b;
+      return angularDistanceUpperBound(keys_[k], a) + angularDistanceUpperBound(a, b) + angularDistanceUpperBound(b, keys_[k + 1]);
+    }
     default: return std::numeric_limits<double>::infinity();
   }
 }
@@ -97,9 +108,9 @@ Quat RotationCurve::atSegment(size_t k, double u) const {
       return interpolateInRepresentation(track_.format, p + n * k, p + n * (k + 1), u);
     }
     case Interpolation::kBezier:
-      return bezierPoint(keys_[k], first_[k], second_[k + 1], keys_[k + 1], u);
+      return bezierPoint(keys_[k], bezierControlsOf(k).a, bezierControlsOf(k + 1).b, keys_[k + 1], u);
     case Interpolation::kSquad:
-      return squadPoint(keys_[k], first_[k], first_[k + 1], keys_[k + 1], u);
+      return squadPoint(keys_[k], squad_controls_[k], squad_controls_[k + 1], keys_[k + 1], u);
     case Interpolation::kCubicSpline: {
       const double dt = track_.times[k + 1] - track_.times[k];
       const Quat& p0 = keys_[k];

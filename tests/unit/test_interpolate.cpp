@@ -176,6 +176,77 @@ TEST(Bezier, TwoKeysAreSlerp) {
   for (double t : {0.25, 0.5, 0.75}) EXPECT_TRUE(sameRotation(curve.at(t), slerp(keys[0], keys[1], t), 1e-12));
 }
 
+// The angle a Bézier segment turns, measured: the sum of the angles between 2000 points on it.
+double measuredTurn(const std::vector<Quat>& keys, const BezierControls& c, size_t k) {
+  double turn = 0;
+  Quat previous = keys[k];
+  for (int j = 1; j <= 2000; ++j) {
+    const Quat q = bezierPoint(keys[k], c.a[k], c.b[k + 1], keys[k + 1], j / 2000.0);
+    turn += angularDistance(previous, q);
+    previous = q;
+  }
+  return turn;
+}
+
+TEST(Bezier, TheKeysBoundTheTurnOfEverySegmentOrSayTheyCannot) {
+  size_t bounded = 0, unbounded = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    // Steps from small to about 80°, on times whose intervals differ up to 8-fold.
+    std::vector<Quat> keys = walk(12, seed, 0.05 * seed);
+    makeSignsContinuous(keys);
+    std::mt19937 engine(seed);
+    std::uniform_real_distribution<double> interval(0.05, 0.4);
+    std::vector<double> times = {0};
+    for (size_t k = 1; k < keys.size(); ++k) times.push_back(times.back() + interval(engine));
+    const std::vector<double> bounds = bezierTurnBoundsFromKeys(times, keys);
+    const BezierControls c = bezierControls(times, keys);
+    ASSERT_EQ(bounds.size(), keys.size() - 1);
+    for (size_t k = 0; k + 1 < keys.size(); ++k) {
+      if (std::isinf(bounds[k])) {
+        ++unbounded;
+        continue;
+      }
+      ++bounded;
+      // Above the control polygon, which is above the curve.
+      const double polygon = angularDistance(keys[k], c.a[k]) + angularDistance(c.a[k], c.b[k + 1]) + angularDistance(c.b[k + 1], keys[k + 1]);
+      EXPECT_GE(bounds[k], polygon) << "seed " << seed << " segment " << k;
+      EXPECT_GE(bounds[k], measuredTurn(keys, c, k)) << "seed " << seed << " segment " << k;
+      // And not so loose as to be useless: a few times the chord.
+      EXPECT_LE(bounds[k], kPi / 2 * 5) << "seed " << seed << " segment " << k;
+    }
+  }
+  // Both cases were met.
+  EXPECT_GT(bounded, 150u);
+  EXPECT_GT(unbounded, 150u);
+}
+
+TEST(Bezier, ACurveComputesControlsAsItNeedsThemInAnyOrder) {
+  std::vector<Quat> keys = walk(40, 91);
+  std::vector<double> times;
+  for (size_t k = 0; k < keys.size(); ++k) times.push_back(k * 0.1 + (k % 3) * 0.03);
+  const Track track = rotationTrack(times, keys, Interpolation::kBezier);
+  const RotationCurve curve(track);
+  makeSignsContinuous(keys);
+  const BezierControls c = bezierControls(times, keys);
+  // Forward, backward and jumping across the keys, so that remembered controls are reused and
+  // replaced: every value is the one of the controls computed all at once.
+  std::mt19937 engine(92);
+  std::uniform_real_distribution<double> when(times.front(), times.back());
+  std::vector<double> order;
+  for (double t = times.front(); t < times.back(); t += 0.013) order.push_back(t);
+  for (double t = times.back(); t > times.front(); t -= 0.029) order.push_back(t);
+  for (int j = 0; j < 500; ++j) order.push_back(when(engine));
+  for (double t : order) {
+    const SegmentPosition p = locate(times, t);
+    const Quat expected = p.u == 0 ? keys[p.segment] : bezierPoint(keys[p.segment], c.a[p.segment], c.b[p.segment + 1], keys[p.segment + 1], p.u);
+    const Quat q = curve.at(t);
+    EXPECT_EQ(q.w, expected.w) << t;
+    EXPECT_EQ(q.x, expected.x) << t;
+    EXPECT_EQ(q.y, expected.y) << t;
+    EXPECT_EQ(q.z, expected.z) << t;
+  }
+}
+
 TEST(Squad, RepeatedKeysNeverGiveAZeroQuaternion) {
   const Quat q = aboutAxis(Vec3(0, 0, 1), 0.4);
   const std::vector<Quat> keys = {q, q, -q, q};  // repeated and sign-flipped, as GLM chokes on
