@@ -9,6 +9,7 @@ add_executable(rotkey_unit_tests
   unit/test_interpolate.cpp
   unit/test_slerp_chain.cpp
   unit/test_slerp_weight.cpp
+  unit/test_chord.cpp
   unit/test_playback.cpp
   unit/test_json.cpp
   unit/test_resample.cpp

@@ -13,6 +13,8 @@ class Chord {
  public:
   Chord(const Quat& a, const Quat& b, double t0, double t1);
   Quat at(double t) const;
+  // The angle between the two rotations (twice the 4-D angle the chord spans): angularDistance.
+  double rotationAngle() const { return 2 * angle_; }
 
  private:
   Quat start_, perpendicular_;

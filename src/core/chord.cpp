@@ -6,10 +6,34 @@
 
 namespace rotkey {
 
+namespace {
+
+// Up to this angle, sin and cos by their Taylor polynomials: the first terms left out
+// (x¹⁵/15!, x¹⁴/14!) are below 1e-19 of the result, and seven multiply-adds each are a fifth
+// of a sincos call. The reduction and the refinement test short chords, at many points each.
+constexpr double kPolynomialMaxAngle = 0.25;
+
+// atan2(difference, sum) for the lengths |a − b| and |a + b| of two unit quaternions: half
+// the angle between them. Up to half of kPolynomialMaxAngle, r = difference/sum is at most
+// 0.126 and atan r = r − r³/3 + r⁵/5 − … needs ten terms to leave out less than 1e-18 of it.
+double halfAngle(double difference, double sum) {
+  if (!(difference <= sum * 0.1257)) return std::atan2(difference, sum);
+  const double r = difference / sum, r2 = r * r;
+  return r * (1 - r2 * (1.0 / 3 - r2 * (1.0 / 5 - r2 * (1.0 / 7 - r2 * (1.0 / 9 - r2 * (1.0 / 11 - r2 * (1.0 / 13 - r2 * (1.0 / 15 - r2 * (1.0 / 17 - r2 * (1.0 / 19))))))))));
+}
+
+void smallSinCos(double x, double* sine, double* cosine) {
+  const double x2 = x * x;
+  *sine = x * (1 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 + x2 * (-1.0 / 39916800 + x2 * (1.0 / 6227020800.0)))))));
+  *cosine = 1 + x2 * (-0.5 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320 + x2 * (-1.0 / 3628800 + x2 * (1.0 / 479001600))))));
+}
+
+}  // namespace
+
 Chord::Chord(const Quat& a, const Quat& b, double t0, double t1) : start_(a), t0_(t0), inverse_span_(1.0 / (t1 - t0)) {
   const Quat bb = quatDot(a, b) < 0 ? -b : b;
   // The 4-D angle between a and bb, accurate at both ends (see angularDistance).
-  angle_ = 2 * std::atan2(quatLength(a - bb), quatLength(a + bb));
+  angle_ = 2 * halfAngle(quatLength(a - bb), quatLength(a + bb));
   // bb less its part along a; for nearly equal keys both are tiny and so is sin x, so the
   // rounding of the direction does not show.
   const Quat along = bb - a * quatDot(a, bb);
@@ -19,7 +43,14 @@ Chord::Chord(const Quat& a, const Quat& b, double t0, double t1) : start_(a), t0
 
 Quat Chord::at(double t) const {
   const double x = angle_ * ((t - t0_) * inverse_span_);
-  return start_ * std::cos(x) + perpendicular_ * std::sin(x);
+  double sine, cosine;
+  if (std::fabs(x) <= kPolynomialMaxAngle) {
+    smallSinCos(x, &sine, &cosine);
+  } else {
+    sine = std::sin(x);
+    cosine = std::cos(x);
+  }
+  return start_ * cosine + perpendicular_ * sine;
 }
 
 double chordSquared(const Quat& a, const Quat& b) {

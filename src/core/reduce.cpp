@@ -11,10 +11,38 @@
 namespace rotkey {
 namespace {
 
+// The largest chordSquared between `chord` (from key i to key j) and the keys and check points
+// between them, or the first that passes `stop`.
+double worstChordSquared(const KeySequence& keys, const CheckPoints& checks, const Chord& chord, size_t i, size_t j, double stop) {
+  double worst = 0;
+  for (size_t k = i; k < j; ++k) {
+    if (k > i) worst = std::max(worst, chordSquared(chord.at(keys.times[k]), keys.values[k]));
+    for (size_t c = checks.begin[k]; c < checks.begin[k + 1]; ++c) {
+      worst = std::max(worst, chordSquared(chord.at(checks.times[c]), checks.values[c]));
+    }
+    if (worst > stop) break;
+  }
+  return worst;
+}
+
 class Reducer {
  public:
   Reducer(const KeySequence& keys, const CheckPoints& checks, double tolerance)
-      : keys_(keys), checks_(checks), tolerance_(tolerance) {}
+      : keys_(keys), checks_(checks), limit_(chordSquaredFromAngle(tolerance)), path_(keys.times.size()) {
+    // The length of the path through every key and check point in order, as chords (the
+    // sign-matched distance in 4-D, a metric on rotations), from key 0 to each key.
+    for (size_t k = 0; k + 1 < keys.times.size(); ++k) {
+      double length = 0;
+      const Quat* previous = &keys.values[k];
+      for (size_t c = checks.begin[k]; c < checks.begin[k + 1]; ++c) {
+        length += std::sqrt(chordSquared(*previous, checks.values[c]));
+        previous = &checks.values[c];
+      }
+      path_[k + 1] = path_[k] + length + std::sqrt(chordSquared(*previous, keys.values[k + 1]));
+    }
+    // Beyond 179° a chord is refused whatever its error, which the quick bound does not ask.
+    if (tolerance < kMaxSlerpSegmentRad) quick_limit_ = std::sqrt(limit_) * (1 - 1e-9);
+  }
 
   std::vector<size_t> reduce() const {
     const size_t n = keys_.times.size();
@@ -29,8 +57,8 @@ class Reducer {
     size_t j = 1;
     for (size_t i = 0; i + 1 < n; ++i) {
       j = std::max(j, i + 1);
-      while (j > i + 1 && chordError(keys_, checks_, i, j, tolerance_) > tolerance_) --j;
-      while (j + 1 < n && chordError(keys_, checks_, i, j + 1, tolerance_) <= tolerance_) ++j;
+      while (j > i + 1 && !within(i, j)) --j;
+      while (j + 1 < n && within(i, j + 1)) ++j;
       reach[i] = j;
     }
     // Fewest jumps from 0 to n − 1 (Jump Game II): from each kept key, take the candidate
@@ -57,11 +85,25 @@ class Reducer {
  private:
   const KeySequence& keys_;
   const CheckPoints& checks_;
-  double tolerance_;
+  double limit_;              // the tolerance as a chordSquared
+  std::vector<double> path_;  // path_[k]: the path's length from key 0 to key k
+  double quick_limit_ = -1;   // the tolerance as a chord, a hair less; below 0: none
+
+  // Whether the chord from key i to key j is within tolerance at every point between them.
+  // A point p at path length s from key i and S − s from key j is, by the triangle
+  // inequality, within min(s, S − s) ≤ S/2 of an end key, which is within |q_i q_j| of the
+  // chord's point at p's time: holds and slow turns pass without a look at their points,
+  // which would make the search quadratic in the length of a hold.
+  bool within(size_t i, size_t j) const {
+    const double bound = (path_[j] - path_[i]) / 2 + std::sqrt(chordSquared(keys_.values[i], keys_.values[j]));
+    if (bound <= quick_limit_) return true;
+    const Chord chord(keys_.values[i], keys_.values[j], keys_.times[i], keys_.times[j]);
+    return chord.rotationAngle() <= kMaxSlerpSegmentRad && worstChordSquared(keys_, checks_, chord, i, j, limit_) <= limit_;
+  }
 
   // A kept segment checked in full; if it fails, its worst dropped key goes back, recursively.
   void split(size_t i, size_t j, std::vector<size_t>& out) const {
-    if (j > i + 1 && chordError(keys_, checks_, i, j, tolerance_) > tolerance_) {
+    if (j > i + 1 && !within(i, j)) {
       const Chord chord(keys_.values[i], keys_.values[j], keys_.times[i], keys_.times[j]);
       size_t worst_key = i + 1;
       double worst = -1;
@@ -80,19 +122,10 @@ class Reducer {
 }  // namespace
 
 double chordError(const KeySequence& keys, const CheckPoints& checks, size_t i, size_t j, double stop_above) {
-  // A chord of nearly 180° is one whose direction players may disagree about: never keep one.
-  if (angularDistance(keys.values[i], keys.values[j]) > kMaxSlerpSegmentRad) return std::numeric_limits<double>::infinity();
   const Chord chord(keys.values[i], keys.values[j], keys.times[i], keys.times[j]);
-  const double stop = chordSquaredFromAngle(stop_above);
-  double worst = 0;
-  for (size_t k = i; k < j; ++k) {
-    if (k > i) worst = std::max(worst, chordSquared(chord.at(keys.times[k]), keys.values[k]));
-    for (size_t c = checks.begin[k]; c < checks.begin[k + 1]; ++c) {
-      worst = std::max(worst, chordSquared(chord.at(checks.times[c]), checks.values[c]));
-    }
-    if (worst > stop) break;
-  }
-  return angleFromChordSquared(worst);
+  // A chord of nearly 180° is one whose direction players may disagree about: never keep one.
+  if (chord.rotationAngle() > kMaxSlerpSegmentRad) return std::numeric_limits<double>::infinity();
+  return angleFromChordSquared(worstChordSquared(keys, checks, chord, i, j, chordSquaredFromAngle(stop_above)));
 }
 
 std::vector<size_t> reduceKeys(const KeySequence& keys, const CheckPoints& checks, double tolerance_rad) {

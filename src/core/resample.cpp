@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "rotkey/chord.hpp"
 #include "rotkey/key_snap.hpp"
@@ -111,6 +112,17 @@ double arcLength(const RotationCurve& curve, double t0, double t1) {
   return arc;
 }
 
+// The sum of the turn bounds of the segments from `first` to `last` (the positions of t0 and t1),
+// or a partial sum once it reaches kMaxSlerpSegmentRad.
+double segmentTurnBounds(const RotationCurve& curve, SegmentPosition first, SegmentPosition last) {
+  double bound = 0;
+  for (size_t k = first.segment; k <= last.segment && bound < kMaxSlerpSegmentRad; ++k) {
+    if (k == last.segment && last.u == 0 && k > first.segment) break;  // t1 is key k: segment k is not entered
+    bound += curve.segmentTurnBound(k);
+  }
+  return bound;
+}
+
 // Whether the curve turns kMaxSlerpSegmentRad or more within (t0, t1). Cheap bounds first:
 // almost every interval of real motion turns by a few degrees.
 bool turnsTooFar(const RotationCurve& curve, double t0, double t1) {
@@ -125,26 +137,20 @@ bool turnsTooFar(const RotationCurve& curve, double t0, double t1) {
     }
     bound += angularDistanceUpperBound(previous, curve.at(t1));
     if (bound < kMaxSlerpSegmentRad) return false;
-  } else {
-    const SegmentPosition first = curve.locate(t0), last = curve.locate(t1);
-    double bound = 0;
-    for (size_t k = first.segment; k <= last.segment && bound < kMaxSlerpSegmentRad; ++k) {
-      if (k == last.segment && last.u == 0 && k > first.segment) break;  // t1 is key k: segment k is not entered
-      bound += curve.segmentTurnBound(k);
-    }
-    if (bound < kMaxSlerpSegmentRad) return false;
+  } else if (segmentTurnBounds(curve, curve.locate(t0), curve.locate(t1)) < kMaxSlerpSegmentRad) {
+    return false;
   }
   return arcLength(curve, t0, t1) >= kMaxSlerpSegmentRad;
 }
 
-// The check points strictly inside (t0, t1), sorted. A chain of arcs is checked at its corners
-// and the middle of every piece (two constant-speed great-circle motions part by an amount
-// that is, to second order, linear in time on each piece, so the largest error is at a piece
-// end). Other curves are checked at kMinChecksPerInterval points or more (no more than
+// The check points strictly inside (t0, t1), sorted, into `times`. A chain of arcs is checked
+// at its corners and the middle of every piece (two constant-speed great-circle motions part
+// by an amount that is, to second order, linear in time on each piece, so the largest error
+// is at a piece end). Other curves are checked at kMinChecksPerInterval points or more (no more than
 // kMaxCheckSpacingRad of turn apart) plus every input key. Step curves are not checked at
 // their own keys: there they jump, and a grid time one rounding step away is no error.
-std::vector<double> checkTimes(const RotationCurve& curve, double t0, double t1) {
-  std::vector<double> times;
+void checkTimes(const RotationCurve& curve, double t0, double t1, std::vector<double>& times) {
+  times.clear();
   const auto [first, last] = keysInside(curve, t0, t1);
   if (piecewiseGeodesic(curve)) {
     double previous = t0;
@@ -154,7 +160,7 @@ std::vector<double> checkTimes(const RotationCurve& curve, double t0, double t1)
       previous = *it;
     }
     times.push_back(0.5 * (previous + t1));
-    return times;
+    return;
   }
   const double arc = arcLength(curve, t0, t1);
   const int count = std::min(kMaxChecksPerInterval, std::max(kMinChecksPerInterval, static_cast<int>(std::ceil(arc / kMaxCheckSpacingRad))));
@@ -162,7 +168,6 @@ std::vector<double> checkTimes(const RotationCurve& curve, double t0, double t1)
   for (int j = 1; j <= count; ++j) times.push_back(t0 + (t1 - t0) * j / (count + 1));
   times.insert(times.end(), first, last);
   std::sort(times.begin(), times.end());
-  return times;
 }
 
 Quat matchSign(const Quat& previous, const Quat& q) { return quatDot(previous, q) < 0 ? -q : q; }
@@ -177,6 +182,39 @@ double snapToKey(const std::vector<double>& keys, double t) {
   const auto first = std::lower_bound(keys.begin(), keys.end(), t - keySnapSeconds(t));
   return snapToKey(keys, static_cast<size_t>(first - keys.begin()), t);
 }
+
+// The positions of increasing times among the keys, as locate() and sampleGrid find them, from
+// one walk over the keys instead of a search for each question.
+class GridWalk {
+ public:
+  explicit GridWalk(const std::vector<double>& keys) : keys_(keys) {}
+  // locate(keys, t).
+  SegmentPosition position(double t) {
+    const size_t n = keys_.size();
+    if (n < 2 || !(t > keys_.front())) return {0, 0.0};
+    if (t >= keys_.back()) return {n - 1, 0.0};
+    const size_t k = firstAfter(t) - 1;
+    return {k, (t - keys_[k]) / (keys_[k + 1] - keys_[k])};
+  }
+  // The position of the time sampleGrid samples for grid time t.
+  SegmentPosition samplePosition(double t) { return position(snapToKey(keys_, firstFrom(t - keySnapSeconds(t)), t)); }
+
+ private:
+  // std::lower_bound and std::upper_bound, from where the last question left them.
+  size_t firstFrom(double x) {
+    while (from_ > 0 && keys_[from_ - 1] >= x) --from_;
+    while (from_ < keys_.size() && keys_[from_] < x) ++from_;
+    return from_;
+  }
+  size_t firstAfter(double x) {
+    while (after_ > 0 && keys_[after_ - 1] > x) --after_;
+    while (after_ < keys_.size() && keys_[after_] <= x) ++after_;
+    return after_;
+  }
+
+  const std::vector<double>& keys_;
+  size_t from_ = 0, after_ = 0;
+};
 
 // The intended curve at a grid time, its key found from the curve's locate hint.
 Quat sampleGrid(const RotationCurve& curve, double t) {
@@ -198,11 +236,15 @@ double splitTime(const RotationCurve& curve, double t0, double t1) {
   return *after - middle < middle - *(after - 1) ? *after : *(after - 1);
 }
 
-// Appends the intended curve at grid time t as the next key, its sign matched to the last one.
-void appendSample(const RotationCurve& curve, double t, KeySequence& out) {
+// Appends q at time t as the next key, its sign matched to the last one (inline: the resample
+// loops call it once a sample, and GCC would otherwise leave it a call).
+inline void appendKey(double t, const Quat& q, KeySequence& out) {
   out.times.push_back(t);
-  out.values.push_back(matchSign(out.values.back(), sampleGrid(curve, t)));
+  out.values.push_back(matchSign(out.values.back(), q));
 }
+
+// Appends the intended curve at grid time t as the next key.
+void appendSample(const RotationCurve& curve, double t, KeySequence& out) { appendKey(t, sampleGrid(curve, t), out); }
 
 // Appends keys for (t0, t1], splitting where `needs_split` says so.
 template <typename NeedsSplit>
@@ -327,6 +369,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     std::vector<double> times;
     std::vector<Quat> values;
   } accepted;
+  std::vector<double> check_times;  // checkTimes' answer, its memory reused
   KeySequence dense;
   dense.times.reserve(grid.size());
   dense.values.reserve(grid.size());
@@ -342,12 +385,19 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     // so are segments whose chord strays from the curve at a check point.
     const auto too_wide = [&](double t0, double t1) { return turnsTooFar(curve, t0, t1); };
     const double limit = options.tolerance_rad ? chordSquaredFromAngle(*options.tolerance_rad * kToleranceMargin) : 0;
-    const auto too_far = [&](double t0, double t1) {
-      if (too_wide(t0, t1)) return true;
-      if (!options.tolerance_rad) return false;
-      const Chord chord(curve.at(t0), curve.at(t1), t0, t1);
+    // The curve at the end of the last interval strays() was asked about, where the next one
+    // mostly starts.
+    double end_time = std::numeric_limits<double>::quiet_NaN();
+    Quat end_value;
+    // Whether the chord strays from the curve at a check point; if not, its points are kept.
+    const auto strays = [&](double t0, double t1) {
+      const Quat start = t0 == end_time ? end_value : curve.at(t0);
+      end_time = t1;
+      end_value = curve.at(t1);
+      const Chord chord(start, end_value, t0, t1);
       const size_t begin = accepted.times.size();
-      for (double t : checkTimes(curve, t0, t1)) {
+      checkTimes(curve, t0, t1, check_times);
+      for (double t : check_times) {
         const Quat value = curve.at(t);
         if (chordSquared(chord.at(t), value) > limit) {
           accepted.times.resize(begin);
@@ -360,6 +410,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       accepted.intervals.push_back({t0, t1, begin});
       return false;
     };
+    const auto too_far = [&](double t0, double t1) { return too_wide(t0, t1) || (options.tolerance_rad && strays(t0, t1)); };
     if (!options.tolerance_rad && isSlerpChain(curve)) {
       // The common case in one pass; only an interval that may turn too far takes the
       // general path.
@@ -371,16 +422,25 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
           ++report.segments_split;
           appendSplit(curve, grid[k - 1], grid[k], dense, 0, options.float32_times, too_wide);
         } else {
-          dense.times.push_back(grid[k]);
-          dense.values.push_back(matchSign(dense.values.back(), q));
+          appendKey(grid[k], q, dense);
         }
       }
     } else {
+      // Every other case in one pass too: the turn bounds of the segments each interval
+      // overlaps (a bound for any curve, and where turnsTooFar starts for those that are not
+      // chains of arcs) and the sample, from one walk over the keys; only an interval the
+      // bound does not clear asks turnsTooFar. With a tolerance, every chord is checked too.
+      GridWalk walk(curve.track().times);
+      SegmentPosition previous = walk.position(grid[0]);
       for (size_t k = 1; k < grid.size(); ++k) {
-        const bool wide = too_wide(grid[k - 1], grid[k]);
+        const SegmentPosition p = walk.position(grid[k]);
+        const bool wide = segmentTurnBounds(curve, previous, p) >= kMaxSlerpSegmentRad && too_wide(grid[k - 1], grid[k]);
+        previous = p;
         if (wide) ++report.segments_split;
-        if (!wide && !options.tolerance_rad) {
-          appendSample(curve, grid[k], dense);  // what appendSplit does once too_far says no, without asking again
+        if (!wide && !(options.tolerance_rad && strays(grid[k - 1], grid[k]))) {
+          // What appendSplit does once too_far says no, without asking again.
+          const SegmentPosition sample = walk.samplePosition(grid[k]);
+          appendKey(grid[k], curve.atSegment(sample.segment, sample.u), dense);
         } else {
           appendSplit(curve, grid[k - 1], grid[k], dense, 0, options.float32_times, too_far);
         }
@@ -390,8 +450,19 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
 
   const bool measuring = options.measure || options.tolerance_rad.has_value();
   CheckPoints checks;
+  // Usually the refinement accepted every interval, in order: then its points are the checks.
+  bool all_accepted = measuring && accepted.intervals.size() + 1 == dense.times.size();
+  for (size_t k = 0; all_accepted && k < accepted.intervals.size(); ++k) {
+    all_accepted = accepted.intervals[k].t0 == dense.times[k] && accepted.intervals[k].t1 == dense.times[k + 1];
+  }
+  if (all_accepted) {
+    for (const auto& interval : accepted.intervals) checks.begin.push_back(interval.begin);
+    checks.begin.push_back(accepted.times.size());
+    checks.times = std::move(accepted.times);
+    checks.values = std::move(accepted.values);
+  }
   size_t next_accepted = 0;
-  for (size_t k = 0; measuring && k < dense.times.size(); ++k) {
+  for (size_t k = 0; measuring && !all_accepted && k < dense.times.size(); ++k) {
     checks.begin.push_back(checks.times.size());
     if (k + 1 == dense.times.size()) break;
     if (next_accepted < accepted.intervals.size() && accepted.intervals[next_accepted].t0 == dense.times[k] &&
@@ -402,7 +473,8 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       checks.values.insert(checks.values.end(), accepted.values.begin() + static_cast<std::ptrdiff_t>(begin), accepted.values.begin() + static_cast<std::ptrdiff_t>(end));
       continue;
     }
-    for (double t : checkTimes(curve, dense.times[k], dense.times[k + 1])) {
+    checkTimes(curve, dense.times[k], dense.times[k + 1], check_times);
+    for (double t : check_times) {
       checks.times.push_back(t);
       checks.values.push_back(curve.at(t));
     }

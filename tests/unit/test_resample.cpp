@@ -73,6 +73,37 @@ TEST(Reduce, KeepsEndsAndStaysWithinToleranceAtEveryCheckPoint) {
   for (double t = 0; t <= 10; t += 1.0 / 997) EXPECT_LE(angularDistance(reduced.at(t), original.at(t)), *options.tolerance_rad * 1.001);
 }
 
+TEST(Reduce, EveryKeptChordIsWithinToleranceThroughLongHoldsAndSlowDrifts) {
+  // A hold of 1500 keys, drifts slow enough that long chords stay within tolerance (where the
+  // reduction accepts a chord from the length of the path alone), a slow turn back, and
+  // fast motion, all continuous: every kept chord, checked point by point, is within the
+  // tolerance.
+  KeySequence keys;
+  CheckPoints checks;
+  const auto rotation = [](double k) {
+    const int phase = static_cast<int>(k) / 1500;
+    const double z = phase == 0 ? 0 : phase == 1 ? 2e-5 * (k - 1500) : phase == 2 ? 0.03 - 1e-2 * std::sin((k - 3000) * 1e-3) : 0.03 - 1e-2 * std::sin(1.5) + 0.4 * std::sin((k - 4500) * 0.01);
+    const double x = phase == 0 ? 0 : 0.01 * std::sin(k * 2e-3);
+    return quatMultiply(aboutAxis(Vec3(0, 0, 1), z), aboutAxis(Vec3(1, 0, 0), x));
+  };
+  for (int k = 0; k < 6000; ++k) {
+    keys.times.push_back(k / 60.0);
+    keys.values.push_back(rotation(k));
+    checks.begin.push_back(checks.times.size());
+    if (k + 1 < 6000) {
+      // One check point in the middle of each interval, on the same motion.
+      checks.times.push_back((k + 0.5) / 60.0);
+      checks.values.push_back(rotation(k + 0.5));
+    }
+  }
+  const double tolerance = 0.1 * kPi / 180;
+  const std::vector<size_t> kept = reduceKeys(keys, checks, tolerance);
+  EXPECT_LT(kept.size(), 400u);  // the hold and the drifts take few keys
+  for (size_t s = 0; s + 1 < kept.size(); ++s) {
+    EXPECT_LE(chordError(keys, checks, kept[s], kept[s + 1], tolerance), tolerance) << kept[s] << " " << kept[s + 1];
+  }
+}
+
 TEST(Reduce, ChordsOfHalfTurnsAreNeverKept) {
   KeySequence keys;
   CheckPoints checks;
