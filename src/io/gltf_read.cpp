@@ -236,14 +236,17 @@ class AnimationReader {
   std::vector<std::pair<double, double>>* time_spans_ = nullptr;  // where read() puts deferred spans
 
   static Status readTimes(const AccessorValues& times, const std::string& where, Track& track) {
-    track.times.resize(times.count);
-    for (size_t k = 0; k < track.times.size(); ++k) {
-      times.element<1>(k, &track.times[k]);
-      const double t = track.times[k];
+    // Reserved and appended, not resized: zeroing memory about to be written costs a pass.
+    track.times.clear();
+    track.times.reserve(times.count);
+    for (size_t k = 0; k < times.count; ++k) {
+      double t;
+      times.element<1>(k, &t);
       if (!std::isfinite(t) || t < 0) return invalidInput(where + ".input", "time " + std::to_string(k) + " is " + formatNumber(t) + " (times must be finite and >= 0)");
       if (k > 0 && !(t > track.times[k - 1])) {
         return invalidInput(where + ".input", "times must increase strictly: time " + std::to_string(k) + " (" + formatNumber(t) + ") follows " + formatNumber(track.times[k - 1]));
       }
+      track.times.push_back(t);
     }
     return Status::success();
   }
@@ -251,8 +254,9 @@ class AnimationReader {
   // LINEAR and STEP rotation keys, normalised, in one pass over the stored numbers.
   static Status readRotations(const AccessorValues& output, const std::string& where, Track& track) {
     track.format = RotationFormat{Representation::kQuaternion, {}};
-    track.rotations.resize(track.times.size());
-    for (size_t k = 0; k < track.rotations.size(); ++k) {
+    track.rotations.clear();
+    track.rotations.reserve(track.times.size());  // as readTimes does
+    for (size_t k = 0; k < track.times.size(); ++k) {
       double xyzw[4];
       output.element<4>(k, xyzw);
       const Quat value = quatFromXyzw(xyzw);
@@ -262,7 +266,7 @@ class AnimationReader {
       }
       if (std::fabs(length - 1.0) > kUnitQuaternionSlack) ++track.non_unit_keys;
       const double scale = 1 / length;  // one division, not four
-      track.rotations[k] = Quat(value.w * scale, value.x * scale, value.y * scale, value.z * scale);
+      track.rotations.emplace_back(value.w * scale, value.x * scale, value.y * scale, value.z * scale);
     }
     return Status::success();
   }
