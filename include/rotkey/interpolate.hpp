@@ -21,6 +21,18 @@ Quat nlerp(const Quat& a, const Quat& b, double u);
 // same rotations, and the precondition of every spline below. Returns how many were negated.
 int makeSignsContinuous(std::vector<Quat>& keys);
 
+// The neighbours' dot products of keys as given, as inspect and resample report them: how many
+// are negative (sign flips), and the first pair half a turn apart (2·acos|dot| > π − 1e-6,
+// where the direction of the short path is undefined).
+struct SignReport {
+  int flips = 0;
+  size_t first_half_turn = 0;  // the first key of that pair; keys.size() when there is none
+  int negated = 0;             // what makeSignsContinuous negated (0 from signReport)
+};
+SignReport signReport(const std::vector<Quat>& keys);
+// makeSignsContinuous, reporting the keys as they were given, in the same pass.
+SignReport makeSignsContinuousReporting(std::vector<Quat>& keys);
+
 // Control points of the cubic quaternion Bézier spline through keys q_i at times t_i
 // (lecture, "单位四元数空间插值曲线的几何构造"), keys already sign-continuous:
 //   segment i, from q_i to q_{i+1}, is the spherical Bézier (q_i, a_i, b_{i+1}, q_{i+1})

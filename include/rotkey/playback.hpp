@@ -49,7 +49,9 @@ class RotationCurve {
   // locate(track().times, t), quick when t moves forward from one call to the next.
   SegmentPosition locate(double t) const { return rotkey::locate(track_.times, t, &locate_hint_); }
   // How many keys had to be negated to make signs continuous.
-  int signFlips() const { return sign_flips_; }
+  int signFlips() const { return signs_.negated; }
+  // The keys' dot products as given (signReport).
+  const SignReport& signReport() const { return signs_; }
 
  private:
   const Track& track_;
@@ -67,7 +69,7 @@ class RotationCurve {
     KeyControls controls;
   };
   mutable std::array<CachedControls, 8> bezier_cache_;  // key k in slot k % 8
-  int sign_flips_ = 0;
+  SignReport signs_;
   mutable size_t hint_ = 0;    // segment of the last sample (a curve is used by one thread)
   mutable size_t locate_hint_ = 0;  // the same for locate()
 };

@@ -29,17 +29,45 @@ Quat nlerp(const Quat& a, const Quat& b, double u) {
   return quatNormalize(a * (1 - u) + bb * u);
 }
 
-int makeSignsContinuous(std::vector<Quat>& keys) {
-  int negated = 0;
+int makeSignsContinuous(std::vector<Quat>& keys) { return makeSignsContinuousReporting(keys).negated; }
+
+namespace {
+
+// |dot| below sin(0.5e-6): 2·acos|dot| > π − 1e-6 without the arccosine.
+const double kHalfTurnDot = std::sin(0.5e-6);
+
+}  // namespace
+
+SignReport signReport(const std::vector<Quat>& keys) {
+  SignReport report;
   const size_t n = keys.size();
-  Quat* q = keys.data();
+  report.first_half_turn = n;
   for (size_t k = 1; k < n; ++k) {
-    if (quatDot(q[k - 1], q[k]) < 0) {
+    const double dot = quatDot(keys[k - 1], keys[k]);
+    report.flips += dot < 0;
+    if (std::fabs(dot) < kHalfTurnDot && report.first_half_turn == n) report.first_half_turn = k - 1;
+  }
+  return report;
+}
+
+SignReport makeSignsContinuousReporting(std::vector<Quat>& keys) {
+  SignReport report;
+  const size_t n = keys.size();
+  report.first_half_turn = n;
+  Quat* q = keys.data();
+  bool previous_negated = false;
+  for (size_t k = 1; k < n; ++k) {
+    // With key k−1 negated, its dot product as given is exactly −dot (signed zeros included).
+    const double dot = quatDot(q[k - 1], q[k]);
+    report.flips += previous_negated ? dot > 0 : dot < 0;
+    if (std::fabs(dot) < kHalfTurnDot && report.first_half_turn == n) report.first_half_turn = k - 1;
+    previous_negated = dot < 0;
+    if (previous_negated) {
       q[k] = -q[k];
-      ++negated;
+      ++report.negated;
     }
   }
-  return negated;
+  return report;
 }
 
 BezierControls bezierControls(const std::vector<double>& times, const std::vector<Quat>& keys) {

@@ -53,8 +53,11 @@ RotationCurve::RotationCurve(const Track& track, Interpolation interpolation)
 
 RotationCurve::RotationCurve(const Track& track, Interpolation interpolation, std::vector<Quat> keys)
     : track_(track), interpolation_(interpolation), keys_(std::move(keys)) {
-  if (interpolation == Interpolation::kCubicSpline) return;  // plays components as stored
-  sign_flips_ = makeSignsContinuous(keys_);
+  if (interpolation == Interpolation::kCubicSpline) {  // plays components as stored
+    signs_ = rotkey::signReport(keys_);
+    return;
+  }
+  signs_ = makeSignsContinuousReporting(keys_);
   if (interpolation == Interpolation::kBezier) {
     bezier_turn_bounds_ = bezierTurnBoundsFromKeys(track.times, keys_);
   } else if (interpolation == Interpolation::kSquad) {

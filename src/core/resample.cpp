@@ -262,36 +262,28 @@ void appendSplit(const RotationCurve& curve, double t0, double t1, KeySequence& 
   appendSample(curve, t1, out);
 }
 
-// The report's sign flips, and warnings about keys near gimbal lock or half a turn apart.
-void inspectInput(const Track& track, const std::vector<Quat>& keys, const Method method, ResampleReport& report) {
-  if (track.format.representation == Representation::kEuler ||
-      track.format.representation == Representation::kHeadingPitchRoll) {
-    double nearest = kPi;
-    for (size_t k = 0; k < track.keyCount(); ++k) {
-      double p[3];
-      nearest = std::min(nearest, parametersFromQuat(track.format, keys[k], nullptr, p));
-    }
-    if (nearest < kGimbalWarningRad) {
-      report.warnings.push_back("an input key is " + formatNumberShort(nearest * 180 / kPi) + " deg from gimbal lock in its Euler order");
-    }
+// A warning about input keys near gimbal lock, for Euler-like tracks.
+void warnAboutGimbalLock(const Track& track, const std::vector<Quat>& keys, ResampleReport& report) {
+  if (track.format.representation != Representation::kEuler && track.format.representation != Representation::kHeadingPitchRoll) return;
+  double nearest = kPi;
+  for (size_t k = 0; k < track.keyCount(); ++k) {
+    double p[3];
+    nearest = std::min(nearest, parametersFromQuat(track.format, keys[k], nullptr, p));
   }
+  if (nearest < kGimbalWarningRad) {
+    report.warnings.push_back("an input key is " + formatNumberShort(nearest * 180 / kPi) + " deg from gimbal lock in its Euler order");
+  }
+}
+
+// The report's sign flips, and for short-path methods a warning about keys half a turn apart:
+// from the pass that made the curve's signs continuous.
+void reportSigns(const Track& track, const RotationCurve& curve, const Method method, ResampleReport& report) {
+  const SignReport& signs = curve.signReport();
+  report.sign_flips_fixed = signs.flips;
   const bool short_path = method == Method::kSlerp || method == Method::kNlerp ||
                           (method == Method::kOwn && (track.interpolation == Interpolation::kSlerp || track.interpolation == Interpolation::kNlerp));
-  // One pass over the neighbours' dot products: sign flips (as signFlips counts them) and,
-  // for short-path methods, the first half turn: 2·acos|dot| > π − 1e-6 without the
-  // arccosine, |dot| < sin(0.5e-6).
-  const double half_turn_dot = short_path ? std::sin(0.5e-6) : -1;
-  const size_t n = keys.size();
-  size_t half_turn = n;  // the first key of the first such pair
-  int flips = 0;
-  for (size_t k = 0; k + 1 < n; ++k) {
-    const double dot = quatDot(keys[k], keys[k + 1]);
-    flips += dot < 0;
-    if (std::fabs(dot) < half_turn_dot && half_turn == n) half_turn = k;
-  }
-  report.sign_flips_fixed = flips;
-  if (half_turn < n) {
-    report.warnings.push_back("keys " + std::to_string(half_turn) + " and " + std::to_string(half_turn + 1) +
+  if (short_path && signs.first_half_turn < curve.keys().size()) {
+    report.warnings.push_back("keys " + std::to_string(signs.first_half_turn) + " and " + std::to_string(signs.first_half_turn + 1) +
                               " are 180 deg apart: the direction of the short path between them is undefined");
   }
 }
@@ -354,8 +346,9 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   ResampledTrack out;
   ResampleReport& report = out.report;
   report.keys_in = track.keyCount();
-  inspectInput(track, rotations, options.method, report);
+  warnAboutGimbalLock(track, rotations, report);
   const RotationCurve curve(track, interpolationOf(options.method, track), std::move(rotations));
+  reportSigns(track, curve, options.method, report);
 
   const bool step = curve.interpolation() == Interpolation::kStep;
   // The check points of the intervals the tolerance refinement accepted, in order: these

@@ -82,6 +82,29 @@ TEST(Signs, MakeContinuousNegatesOnlyWhatIsNeeded) {
   }
 }
 
+TEST(Signs, FixingReportsTheKeysAsGiven) {
+  // Random flips and exact half turns (dot products of +0 and -0): the pass that fixes signs
+  // sees what signReport sees of the keys as given.
+  std::vector<Quat> keys = walk(200, 43);
+  std::mt19937 engine(44);
+  for (Quat& q : keys) {
+    if (engine() % 3 == 0) q = -q;
+  }
+  // First, where nothing before decides a sign: the identity, its negation (which the fix
+  // negates back), then a half turn about x, whose dot product with either is exactly ±0.
+  const Quat x_half(0, 1, 0, 0);
+  keys.insert(keys.begin(), {identityQuat(), -identityQuat(), x_half, -identityQuat(), -x_half, identityQuat()});
+  const SignReport given = signReport(keys);
+  std::vector<Quat> fixed = keys;
+  const SignReport fixing = makeSignsContinuousReporting(fixed);
+  EXPECT_EQ(fixing.flips, given.flips);
+  EXPECT_EQ(fixing.first_half_turn, given.first_half_turn);
+  EXPECT_EQ(given.first_half_turn, 1u);
+  EXPECT_GT(given.flips, 50);
+  EXPECT_EQ(fixing.negated, makeSignsContinuous(keys));
+  EXPECT_EQ(keys, fixed);
+}
+
 TEST(Bezier, UniformKeysMatchTheLectureConstruction) {
   const std::vector<Quat> keys = walk(12, 51);
   std::vector<double> times;
