@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "rotkey/chord.hpp"
 #include "rotkey/key_snap.hpp"
@@ -502,13 +503,14 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   result.interpolation = step ? Interpolation::kStep : Interpolation::kSlerp;
   result.times = std::move(keys.times);
   result.rotations = std::move(keys.values);
-  const RotationCurve played(result);
-  SlerpPlayback played_slerp(result);
   const bool slerp_played = result.interpolation == Interpolation::kSlerp;
+  std::optional<RotationCurve> played;  // a curve copies the keys: only when measuring step keys
+  if (measuring && !slerp_played) played.emplace(result);
+  SlerpPlayback played_slerp(result);
   double sum = 0;
   size_t count = 0;
   auto measure = [&](double t, const Quat& intended_value) {
-    const double e = angleFromChordSquared(chordSquared(slerp_played ? played_slerp.at(t) : played.at(t), intended_value));
+    const double e = angleFromChordSquared(chordSquared(slerp_played ? played_slerp.at(t) : played->at(t), intended_value));
     report.max_error_rad = std::max(report.max_error_rad, e);
     sum += e * e;
     ++count;
