@@ -10,6 +10,9 @@
 //   q and -q are the same rotation.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
@@ -53,7 +56,11 @@ Vec3 rotateVector(const Quat& q, const Vec3& v);
 // near 0 where acos loses half its digits. Inputs are unit quaternions.
 double angularDistance(const Quat& a, const Quat& b);
 // An upper bound of angularDistance without a transcendental, at most π/2 times it: with
-// c = |a·b| = cos(θ/2), θ/2 <= (π/2)·sin(θ/2) = (π/2)·sqrt(1 − c²) on [0, π/2].
-double angularDistanceUpperBound(const Quat& a, const Quat& b);
+// c = |a·b| = cos(θ/2), θ/2 <= (π/2)·sin(θ/2) = (π/2)·sqrt(1 − c²) on [0, π/2]. Inline: the
+// turn bounds of resampling take one a key.
+inline double angularDistanceUpperBound(const Quat& a, const Quat& b) {
+  const double c = std::min(1.0, std::fabs(quatDot(a, b)));
+  return kPi * std::sqrt(1.0 - c * c);
+}
 
 }  // namespace rotkey

@@ -101,20 +101,21 @@ std::vector<double> bezierTurnBoundsFromKeys(const std::vector<double>& times, c
   // than a quarter circle apart, so it takes them as they are, between them. The margin
   // covers rounding in the keys' own slerps.
   constexpr double kMaxReach = kPi / 2 * (1 - 1e-9);
-  std::vector<double> bounds(n - 1);
-  // θ_{k−1}, θ_k and θ_{k+1}, moved along as k goes.
-  double before = 0, chord = angularDistanceUpperBound(keys[0], keys[1]), after = 0;
+  std::vector<double> bounds;
+  bounds.reserve(n - 1);
+  // θ_j/h_j, the keys' turn rate over segment j, for j = k−1, k, k+1 as k goes: then
+  // θ_{k−1}·h_k/h_{k−1} is h_k times the rate before, with one division a segment.
+  const auto rate = [&](size_t j) { return angularDistanceUpperBound(keys[j], keys[j + 1]) / (times[j + 1] - times[j]); };
+  double before = 0, current = rate(0), after = 0;
   for (size_t k = 0; k + 1 < n; ++k) {
-    if (k + 2 < n) after = angularDistanceUpperBound(keys[k + 1], keys[k + 2]);
+    after = k + 2 < n ? rate(k + 1) : 0;
     const double h = times[k + 1] - times[k];
-    double out_reach = chord;  // 3α: the farther of Double's and Bisect's second point from q_k
-    if (k > 0) out_reach = std::max(out_reach, before * (h / (times[k] - times[k - 1])));
-    double in_reach = chord;   // 3β, the same seen from q_{k+1}
-    if (k + 2 < n) in_reach = std::max(in_reach, after * (h / (times[k + 2] - times[k + 1])));
-    bounds[k] = out_reach >= kMaxReach || in_reach >= kMaxReach ? std::numeric_limits<double>::infinity()
-                                                                 : chord + 2.0 / 3.0 * (out_reach + in_reach);
-    before = chord;
-    chord = after;
+    const double out_reach = h * std::max(current, before);  // 3α: the farther of Double's and Bisect's second point from q_k
+    const double in_reach = h * std::max(current, after);    // 3β, the same seen from q_{k+1}
+    bounds.push_back(out_reach >= kMaxReach || in_reach >= kMaxReach ? std::numeric_limits<double>::infinity()
+                                                                      : h * current + 2.0 / 3.0 * (out_reach + in_reach));
+    before = current;
+    current = after;
   }
   return bounds;
 }

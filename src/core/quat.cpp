@@ -71,9 +71,4 @@ double angularDistance(const Quat& a, const Quat& b) {
   return 4.0 * std::atan2(quatLength(diff), quatLength(sum));
 }
 
-double angularDistanceUpperBound(const Quat& a, const Quat& b) {
-  const double c = std::min(1.0, std::fabs(quatDot(a, b)));
-  return kPi * std::sqrt(1.0 - c * c);
-}
-
 }  // namespace rotkey
