@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "rotkey/interpolate.hpp"
@@ -45,7 +46,12 @@ class RotationCurve {
   // An upper bound of the angle the curve turns within segment k (from key k to key k+1), or
   // +inf where none is known cheaply (squad). A Bézier segment turns no more than its control
   // polygon (each de Casteljau step shortens it, by the triangle inequality on the sphere).
-  double segmentTurnBound(size_t k) const;
+  double segmentTurnBound(size_t k) const {
+    // Inline for Bézier curves whose keys bound the segment, as good as all of them: resampling
+    // asks once or twice a sample.
+    if (k < bezier_turn_bounds_.size() && bezier_turn_bounds_[k] < std::numeric_limits<double>::infinity()) return bezier_turn_bounds_[k];
+    return generalTurnBound(k);
+  }
   // locate(track().times, t), quick when t moves forward from one call to the next.
   SegmentPosition locate(double t) const { return rotkey::locate(track_.times, t, &locate_hint_); }
   // How many keys had to be negated to make signs continuous.
@@ -60,6 +66,7 @@ class RotationCurve {
   // last few keys asked for (sampling moves forward): a curve sampled at its own keys, or
   // whose turn its keys bound, needs none, and no array of them is ever held.
   const KeyControls& bezierControlsOf(size_t k) const;
+  double generalTurnBound(size_t k) const;  // segmentTurnBound where it is not inline
 
   std::vector<Quat> keys_;     // sign-continuous
   std::vector<Quat> squad_controls_;  // s_i

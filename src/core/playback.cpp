@@ -74,7 +74,7 @@ const KeyControls& RotationCurve::bezierControlsOf(size_t k) const {
   return slot.controls;
 }
 
-double RotationCurve::segmentTurnBound(size_t k) const {
+double RotationCurve::generalTurnBound(size_t k) const {
   if (k + 1 >= keys_.size()) return 0;
   switch (interpolation_) {
     case Interpolation::kStep: return 0;

@@ -195,6 +195,7 @@ class GridWalk {
     if (n < 2 || !(t > keys_.front())) return {0, 0.0};
     if (t >= keys_.back()) return {n - 1, 0.0};
     const size_t k = firstAfter(t) - 1;
+    if (t == keys_[k]) return {k, 0.0};  // what the division gives, without it: grids often fall on keys
     return {k, (t - keys_[k]) / (keys_[k + 1] - keys_[k])};
   }
   // The position of the time sampleGrid samples for grid time t.
