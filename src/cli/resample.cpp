@@ -129,7 +129,13 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
   const OutputKind kind = json_output ? OutputKind::kKeyframes : OutputKind::kGltf;
   resample_options.float32_times = kind == OutputKind::kGltf;
   if (resample_options.float32_times) {
-    for (auto& [key, grid] : grids) roundToFloat32(grid);
+    for (auto& [key, grid] : grids) {
+      roundToFloat32(grid);
+      // A uniform grid ends on the last key's time, as uniformGrid merges a grid point closer
+      // than kGridMergeSeconds into it; one that float32 rounds onto it is merged the same way
+      // (float32 keys at the grid's own rate put the last two within a float32 step).
+      if (explicit_times.empty() && grid.size() >= 2 && grid[grid.size() - 2] == grid.back()) grid.erase(grid.end() - 2);
+    }
   }
   // Channels are independent: workers take them in turn, results land by index, so the output
   // does not depend on the number of threads.

@@ -53,6 +53,17 @@ def test_uniform_grid_comes_from_the_integer_index_and_keeps_the_last_key(tmp_pa
     assert report[0]["keys_out"] == 8
 
 
+def test_float32_keys_resampled_at_their_own_rate_keep_every_key(tmp_path):
+    # Keys k/120 stored as float32, the last one a float32 step from the grid's k/120 in double:
+    # the grid at 120 fps ends on that key instead of holding two times glTF cannot tell apart.
+    times = np.float32(np.arange(12000) / 120.0).astype(np.float64)
+    quats = Rotation.from_euler("z", np.radians(0.05 * np.arange(12000))[:, None]).as_quat()
+    asset, report, _ = resample_json(tmp_path, [quaternion_track(times, quats)], "--fps", "120")
+    grid = channel(asset)["times"]
+    assert len(grid) == 12000 and grid[-1] == np.float32(times[-1])
+    assert report[0]["keys_out"] == 12000
+
+
 def test_slerp_matches_scipy_on_non_uniform_keys_with_sign_flips_and_wide_steps(tmp_path):
     times = np.cumsum(np.random.default_rng(2).uniform(0.05, 0.7, size=12))
     quats = random_keys(12, 3, spread=1.2)
