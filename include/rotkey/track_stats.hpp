@@ -13,7 +13,5 @@ struct TrackStats {
 };
 
 TrackStats trackStats(const Track& track);
-// Just TrackStats::sign_flips, without the angles the rest costs.
-int signFlips(const Track& track);
 
 }  // namespace rotkey
