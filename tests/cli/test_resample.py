@@ -64,6 +64,16 @@ def test_float32_keys_resampled_at_their_own_rate_keep_every_key(tmp_path):
     assert report[0]["keys_out"] == 12000
 
 
+def test_explicit_times_that_float32_merges_are_refused_and_nothing_is_written(tmp_path):
+    # A uniform grid's last two times may merge (above); times the user lists may not.
+    source = write_json(tmp_path / "in.json", {"version": 1, "tracks": [quaternion_track([0, 1, 2], random_keys(3, 2, 0.2))]})
+    out = tmp_path / "out.glb"
+    code, _, err = run("resample", source, "-o", out, "--times", "0,1,1.00000001,2")
+    assert code == 2
+    assert err.strip() == f"rotkey: error: {source}: the clip: times 1 and 1 are the same in glTF's float32"
+    assert not out.exists()
+
+
 def test_slerp_matches_scipy_on_non_uniform_keys_with_sign_flips_and_wide_steps(tmp_path):
     times = np.cumsum(np.random.default_rng(2).uniform(0.05, 0.7, size=12))
     quats = random_keys(12, 3, spread=1.2)
