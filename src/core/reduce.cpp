@@ -46,43 +46,53 @@ class Reducer {
 
   std::vector<size_t> reduce() const {
     const size_t n = keys_.times.size();
-    if (n <= 2) {
-      std::vector<size_t> all(n);
-      for (size_t k = 0; k < n; ++k) all[k] = k;
-      return all;
-    }
-    // reach[i]: the farthest key one chord from i reaches within tolerance. Reach rarely
-    // shrinks from one key to the next, so each search starts at the previous reach.
-    std::vector<size_t> reach(n, n - 1);
-    size_t j = 1;
-    for (size_t i = 0; i + 1 < n; ++i) {
-      j = std::max(j, i + 1);
-      while (j > i + 1 && !within(i, j)) --j;
-      while (j + 1 < n && within(i, j + 1)) ++j;
-      reach[i] = j;
-    }
-    // Fewest jumps from 0 to n − 1 (Jump Game II): from each kept key, take the candidate
-    // within reach whose own reach is farthest, unless the end is within reach.
+    if (n == 0) return {};
     std::vector<size_t> kept = {0};
-    size_t at = 0;
-    while (at < n - 1) {
-      if (reach[at] >= n - 1) {
-        at = n - 1;
-      } else {
-        size_t best = at + 1;
-        for (size_t candidate = at + 1; candidate <= reach[at]; ++candidate) {
-          if (reach[candidate] > reach[best]) best = candidate;
-        }
-        at = best;
-      }
-      kept.push_back(at);
-    }
-    std::vector<size_t> verified = {kept[0]};
-    for (size_t s = 0; s + 1 < kept.size(); ++s) split(kept[s], kept[s + 1], verified);
-    return verified;
+    size_t length = 1;  // the last chord's, in keys
+    for (size_t at = 0; at + 1 < n; at = kept.back()) kept.push_back(farthestReach(at, length));
+    return kept;
   }
 
  private:
+  // Greedy: from each kept key, the farthest key one chord reaches. The search starts at the
+  // last chord's length, which is usually within a key of this one's (two chords looked at),
+  // and gallops from there, then bisects: a long reach costs its logarithm in chords, not its
+  // length. Reach is not quite monotone (a chord that fails can have a longer one that passes),
+  // so this is a reach, not always the farthest; every chord it returns was checked. A chord of
+  // one interval is within tolerance: the refinement made it so.
+  size_t farthestReach(size_t at, size_t& length) const {
+    const size_t n = keys_.times.size();
+    size_t good, bad;  // within(at, good); bad == n, or !within(at, bad)
+    const size_t start = std::min(n - 1, at + length);
+    if (start == at + 1 || within(at, start)) {
+      good = start, bad = n;
+      for (size_t step = 1; good + 1 < n; step *= 2) {
+        const size_t next = std::min(n - 1, good + step);
+        if (!within(at, next)) {
+          bad = next;
+          break;
+        }
+        good = next;
+      }
+    } else {
+      bad = start;
+      for (size_t step = 1;; step *= 2) {
+        const size_t next = bad - std::min(step, bad - at - 1);
+        if (next == at + 1 || within(at, next)) {
+          good = next;
+          break;
+        }
+        bad = next;
+      }
+    }
+    while (bad < n && bad - good > 1) {
+      const size_t middle = good + (bad - good) / 2;
+      (within(at, middle) ? good : bad) = middle;
+    }
+    length = good - at;
+    return good;
+  }
+
   const KeySequence& keys_;
   const CheckPoints& checks_;
   double limit_;              // the tolerance as a chordSquared
@@ -99,23 +109,6 @@ class Reducer {
     if (bound <= quick_limit_) return true;
     const Chord chord(keys_.values[i], keys_.values[j], keys_.times[i], keys_.times[j]);
     return chord.rotationAngle() <= kMaxSlerpSegmentRad && worstChordSquared(keys_, checks_, chord, i, j, limit_) <= limit_;
-  }
-
-  // A kept segment checked in full; if it fails, its worst dropped key goes back, recursively.
-  void split(size_t i, size_t j, std::vector<size_t>& out) const {
-    if (j > i + 1 && !within(i, j)) {
-      const Chord chord(keys_.values[i], keys_.values[j], keys_.times[i], keys_.times[j]);
-      size_t worst_key = i + 1;
-      double worst = -1;
-      for (size_t k = i + 1; k < j; ++k) {
-        const double e = angularDistance(chord.at(keys_.times[k]), keys_.values[k]);
-        if (e > worst) worst = e, worst_key = k;
-      }
-      split(i, worst_key, out);
-      split(worst_key, j, out);
-      return;
-    }
-    out.push_back(j);
   }
 };
 
