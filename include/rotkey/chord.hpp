@@ -26,6 +26,8 @@ class Chord {
 // chords are compared by it and converted to an angle once at the end.
 double chordSquared(const Quat& a, const Quat& b);
 double angleFromChordSquared(double chord_squared);
+// angleFromChordSquared squared, without its asin for small angles: an RMS over many points.
+double squaredAngleFromChordSquared(double chord_squared);
 // The chordSquared of angle θ (infinite from π on, beyond any chordSquared).
 double chordSquaredFromAngle(double angle);
 

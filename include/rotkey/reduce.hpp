@@ -35,6 +35,13 @@ double chordError(const KeySequence& keys, const CheckPoints& checks, size_t i, 
 // refinement leaves it). First and last keys are always kept. On real and synthetic clips this
 // keeps within 0.1% of the keys of an optimal jump search over the same reachability, which
 // would look at two chords for every key, not a few for every kept one.
-std::vector<size_t> reduceKeys(const KeySequence& keys, const CheckPoints& checks, double tolerance_rad);
+struct Reduction {
+  std::vector<size_t> kept;
+  // Slerp between the kept keys against the curve at every key and check point, as the
+  // search measured it: the largest angle, and the sum of the angles squared.
+  double max_error_rad = 0;
+  double sum_squared_error = 0;
+};
+Reduction reduceKeys(const KeySequence& keys, const CheckPoints& checks, double tolerance_rad);
 
 }  // namespace rotkey

@@ -61,6 +61,13 @@ double chordSquared(const Quat& a, const Quat& b) {
 
 double angleFromChordSquared(double chord_squared) { return 4 * std::asin(std::min(1.0, std::sqrt(chord_squared) / 2)); }
 
+double squaredAngleFromChordSquared(double c) {
+  // (4·asin(√c / 2))² = 8 Σ cⁿ / (n² C(2n, n)): up to c = 0.01 (11.5°) the terms left out are
+  // below 1e-17 of the sum.
+  if (c > 0.01) return angleFromChordSquared(c) * angleFromChordSquared(c);
+  return c * (4 + c * (1.0 / 3 + c * (2.0 / 45 + c * (1.0 / 140 + c * (2.0 / 1575 + c * (1.0 / 4158 + c * (1.0 / 21021)))))));
+}
+
 double chordSquaredFromAngle(double angle) {
   return angle >= kPi ? std::numeric_limits<double>::infinity() : 4 * std::sin(angle / 4) * std::sin(angle / 4);
 }

@@ -11,18 +11,25 @@
 namespace rotkey {
 namespace {
 
-// The largest chordSquared between `chord` (from key i to key j) and the keys and check points
-// between them, or the first that passes `stop`.
-double worstChordSquared(const KeySequence& keys, const CheckPoints& checks, const Chord& chord, size_t i, size_t j, double stop) {
-  double worst = 0;
+// A chord (from key i to key j) against the keys and check points between them, as far as
+// the scan went: it stops after the first interval whose worst point passes `stop`.
+struct ChordScan {
+  double worst = 0;        // the largest chordSquared
+  double sum_squared = 0;  // of the angles
+};
+
+ChordScan scanChord(const KeySequence& keys, const CheckPoints& checks, const Chord& chord, size_t i, size_t j, double stop) {
+  ChordScan scan;
+  const auto add = [&scan](double chord_squared) {
+    scan.worst = std::max(scan.worst, chord_squared);
+    scan.sum_squared += squaredAngleFromChordSquared(chord_squared);
+  };
   for (size_t k = i; k < j; ++k) {
-    if (k > i) worst = std::max(worst, chordSquared(chord.at(keys.times[k]), keys.values[k]));
-    for (size_t c = checks.begin[k]; c < checks.begin[k + 1]; ++c) {
-      worst = std::max(worst, chordSquared(chord.at(checks.times[c]), checks.values[c]));
-    }
-    if (worst > stop) break;
+    if (k > i) add(chordSquared(chord.at(keys.times[k]), keys.values[k]));
+    for (size_t c = checks.begin[k]; c < checks.begin[k + 1]; ++c) add(chordSquared(chord.at(checks.times[c]), checks.values[c]));
+    if (scan.worst > stop) break;
   }
-  return worst;
+  return scan;
 }
 
 class Reducer {
@@ -44,13 +51,26 @@ class Reducer {
     if (tolerance < kMaxSlerpSegmentRad) quick_limit_ = std::sqrt(limit_) * (1 - 1e-9);
   }
 
-  std::vector<size_t> reduce() const {
+  Reduction reduce() {
     const size_t n = keys_.times.size();
-    if (n == 0) return {};
-    std::vector<size_t> kept = {0};
+    Reduction out;
+    if (n == 0) return out;
+    out.kept = {0};
+    double worst = 0;
     size_t length = 1;  // the last chord's, in keys
-    for (size_t at = 0; at + 1 < n; at = kept.back()) kept.push_back(farthestReach(at, length));
-    return kept;
+    for (size_t at = 0; at + 1 < n; at = out.kept.back()) {
+      const size_t j = farthestReach(at, length);
+      out.kept.push_back(j);
+      // The search's last full look was usually at this chord; where it was not (one interval,
+      // or a chord the quick bound passed), it is looked at now.
+      if (!(last_pass_.i == at && last_pass_.j == j)) {
+        last_pass_ = {at, j, scanChord(keys_, checks_, chordFrom(at, j), at, j, std::numeric_limits<double>::infinity())};
+      }
+      worst = std::max(worst, last_pass_.scan.worst);
+      out.sum_squared_error += last_pass_.scan.sum_squared;
+    }
+    out.max_error_rad = angleFromChordSquared(worst);
+    return out;
   }
 
  private:
@@ -60,7 +80,7 @@ class Reducer {
   // length. Reach is not quite monotone (a chord that fails can have a longer one that passes),
   // so this is a reach, not always the farthest; every chord it returns was checked. A chord of
   // one interval is within tolerance: the refinement made it so.
-  size_t farthestReach(size_t at, size_t& length) const {
+  size_t farthestReach(size_t at, size_t& length) {
     const size_t n = keys_.times.size();
     size_t good, bad;  // within(at, good); bad == n, or !within(at, bad)
     const size_t start = std::min(n - 1, at + length);
@@ -98,17 +118,27 @@ class Reducer {
   double limit_;              // the tolerance as a chordSquared
   std::vector<double> path_;  // path_[k]: the path's length from key 0 to key k
   double quick_limit_ = -1;   // the tolerance as a chord, a hair less; below 0: none
+  struct {
+    size_t i = 0, j = 0;  // none yet: no chord ends where it starts
+    ChordScan scan;
+  } last_pass_;  // the last chord within() looked at in full and passed
+
+  Chord chordFrom(size_t i, size_t j) const { return Chord(keys_.values[i], keys_.values[j], keys_.times[i], keys_.times[j]); }
 
   // Whether the chord from key i to key j is within tolerance at every point between them.
   // A point p at path length s from key i and S − s from key j is, by the triangle
   // inequality, within min(s, S − s) ≤ S/2 of an end key, which is within |q_i q_j| of the
   // chord's point at p's time: holds and slow turns pass without a look at their points,
   // which would make the search quadratic in the length of a hold.
-  bool within(size_t i, size_t j) const {
+  bool within(size_t i, size_t j) {
     const double bound = (path_[j] - path_[i]) / 2 + std::sqrt(chordSquared(keys_.values[i], keys_.values[j]));
     if (bound <= quick_limit_) return true;
-    const Chord chord(keys_.values[i], keys_.values[j], keys_.times[i], keys_.times[j]);
-    return chord.rotationAngle() <= kMaxSlerpSegmentRad && worstChordSquared(keys_, checks_, chord, i, j, limit_) <= limit_;
+    const Chord chord = chordFrom(i, j);
+    if (chord.rotationAngle() > kMaxSlerpSegmentRad) return false;
+    const ChordScan scan = scanChord(keys_, checks_, chord, i, j, limit_);
+    if (scan.worst > limit_) return false;
+    last_pass_ = {i, j, scan};
+    return true;
   }
 };
 
@@ -118,10 +148,10 @@ double chordError(const KeySequence& keys, const CheckPoints& checks, size_t i, 
   const Chord chord(keys.values[i], keys.values[j], keys.times[i], keys.times[j]);
   // A chord of nearly 180° is one whose direction players may disagree about: never keep one.
   if (chord.rotationAngle() > kMaxSlerpSegmentRad) return std::numeric_limits<double>::infinity();
-  return angleFromChordSquared(worstChordSquared(keys, checks, chord, i, j, chordSquaredFromAngle(stop_above)));
+  return angleFromChordSquared(scanChord(keys, checks, chord, i, j, chordSquaredFromAngle(stop_above)).worst);
 }
 
-std::vector<size_t> reduceKeys(const KeySequence& keys, const CheckPoints& checks, double tolerance_rad) {
+Reduction reduceKeys(const KeySequence& keys, const CheckPoints& checks, double tolerance_rad) {
   return Reducer(keys, checks, tolerance_rad).reduce();
 }
 

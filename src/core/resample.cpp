@@ -476,6 +476,8 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     }
   }
 
+  double sum_squared_error = 0;
+  size_t points_measured = 0;
   KeySequence keys;
   if (!options.tolerance_rad) keys = measuring ? dense : std::move(dense);  // the measurement below needs dense
   if (options.tolerance_rad) {
@@ -489,7 +491,13 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
         }
       }
     } else {
-      kept = reduceKeys(dense, checks, *options.tolerance_rad * kToleranceMargin);
+      Reduction reduction = reduceKeys(dense, checks, *options.tolerance_rad * kToleranceMargin);
+      kept = std::move(reduction.kept);
+      // The reduction measured what slerp through its keys shows at every point: the points
+      // it keeps are on the curve.
+      report.max_error_rad = reduction.max_error_rad;
+      sum_squared_error = reduction.sum_squared_error;
+      points_measured = dense.times.size() + checks.times.size();
     }
     keys = KeySequence{};
     for (size_t k : kept) {
@@ -509,22 +517,20 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   std::optional<RotationCurve> played;  // a curve copies the keys: only when measuring step keys
   if (measuring && !slerp_played) played.emplace(result);
   SlerpPlayback played_slerp(result);
-  double sum = 0;
-  size_t count = 0;
   auto measure = [&](double t, const Quat& intended_value) {
     const double e = angleFromChordSquared(chordSquared(slerp_played ? played_slerp.at(t) : played->at(t), intended_value));
     report.max_error_rad = std::max(report.max_error_rad, e);
-    sum += e * e;
-    ++count;
+    sum_squared_error += e * e;
+    ++points_measured;
   };
-  if (measuring) {
+  if (measuring && points_measured == 0) {
     for (size_t k = 0; k < dense.times.size(); ++k) measure(dense.times[k], dense.values[k]);
     for (size_t c = 0; c < checks.times.size(); ++c) measure(checks.times[c], checks.values[c]);
   }
   if (options.tolerance_rad && report.max_error_rad > *options.tolerance_rad) {
     report.warnings.push_back("the tolerance is not met: the error reaches " + formatNumberShort(report.max_error_rad * 180 / kPi) + " deg");
   }
-  report.rms_error_rad = count ? std::sqrt(sum / count) : 0;
+  report.rms_error_rad = points_measured ? std::sqrt(sum_squared_error / points_measured) : 0;
   report.keys_out = result.keyCount();
   out.track = std::move(result);
   return out;

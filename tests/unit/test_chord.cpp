@@ -44,5 +44,14 @@ TEST(Chord, TakesTheShortPathWhateverTheSecondKeysSign) {
   EXPECT_GT(quatDot(end, b), 0.0);
 }
 
+TEST(Chord, SquaredAngleIsTheAngleSquaredOnBothSidesOfWhereItsPolynomialStops) {
+  for (double angle : {0.0, 1e-9, 1e-5, 0.001, 0.1, 0.19, 0.2, 0.21, 1.0, 3.0}) {
+    const auto [a, b] = pairApart(angle);
+    const double c = chordSquared(a, b);
+    const double expected = angleFromChordSquared(c) * angleFromChordSquared(c);
+    EXPECT_NEAR(squaredAngleFromChordSquared(c), expected, 4e-16 * expected) << angle;
+  }
+}
+
 }  // namespace
 }  // namespace rotkey

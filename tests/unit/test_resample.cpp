@@ -97,10 +97,63 @@ TEST(Reduce, EveryKeptChordIsWithinToleranceThroughLongHoldsAndSlowDrifts) {
     }
   }
   const double tolerance = 0.1 * kPi / 180;
-  const std::vector<size_t> kept = reduceKeys(keys, checks, tolerance);
+  const std::vector<size_t> kept = reduceKeys(keys, checks, tolerance).kept;
   EXPECT_LT(kept.size(), 400u);  // the hold and the drifts take few keys
   for (size_t s = 0; s + 1 < kept.size(); ++s) {
     EXPECT_LE(chordError(keys, checks, kept[s], kept[s + 1], tolerance), tolerance) << kept[s] << " " << kept[s + 1];
+  }
+}
+
+// What slerp through the kept keys shows at every key and check point: the largest angle and
+// the sum of the angles squared, measured point by point.
+std::pair<double, double> playedError(const KeySequence& keys, const CheckPoints& checks, const std::vector<size_t>& kept) {
+  std::vector<double> kept_times;
+  std::vector<Quat> kept_values;
+  for (size_t k : kept) {
+    kept_times.push_back(keys.times[k]);
+    kept_values.push_back(keys.values[k]);
+  }
+  const Track played = slerpTrack(kept_times, kept_values);
+  const RotationCurve curve(played);
+  double worst = 0, sum = 0;
+  const auto measure = [&](double t, const Quat& q) {
+    const double e = angularDistance(curve.at(t), q);
+    worst = std::max(worst, e);
+    sum += e * e;
+  };
+  for (size_t k = 0; k < keys.times.size(); ++k) measure(keys.times[k], keys.values[k]);
+  for (size_t c = 0; c < checks.times.size(); ++c) measure(checks.times[c], checks.values[c]);
+  return {worst, sum};
+}
+
+TEST(Reduce, ReportsTheErrorOfSlerpThroughTheKeptKeysAtEveryPoint) {
+  // A slow curving drift (chords the quick bound passes, each with an error of its own), a
+  // zigzag with a corner at every key (single intervals, which the search takes without a
+  // look), and ordinary motion, each on its own so that none hides another.
+  const std::vector<std::function<Quat(double)>> motions = {
+      [](double k) { return quatMultiply(aboutAxis(Vec3(0, 0, 1), 2e-4 * std::sin(k * 0.01)), aboutAxis(Vec3(1, 0, 0), 2e-4 * std::cos(k * 0.01))); },
+      [](double k) { return quatMultiply(aboutAxis(Vec3(0, 0, 1), 0.3 * (1 - std::fabs(1 - std::fmod(k, 2.0)))), aboutAxis(Vec3(1, 0, 0), 0.001 * k)); },
+      [](double k) { return quatMultiply(aboutAxis(Vec3(0, 0, 1), 0.3 * std::sin(k * 0.05)), aboutAxis(Vec3(1, 0, 0), 0.2 * std::sin(k * 0.01))); },
+  };
+  for (size_t m = 0; m < motions.size(); ++m) {
+    KeySequence keys;
+    CheckPoints checks;
+    for (int k = 0; k < 1000; ++k) {
+      keys.times.push_back(k / 60.0);
+      keys.values.push_back(motions[m](k));
+      checks.begin.push_back(checks.times.size());
+      if (k + 1 < 1000) {
+        for (double f : {0.25, 0.5}) {
+          checks.times.push_back((k + f) / 60.0);
+          checks.values.push_back(motions[m](k + f));
+        }
+      }
+    }
+    const Reduction reduction = reduceKeys(keys, checks, 0.1 * kPi / 180);
+    const auto [worst, sum] = playedError(keys, checks, reduction.kept);
+    EXPECT_GT(sum, 0.0) << m;
+    EXPECT_NEAR(reduction.max_error_rad, worst, 1e-12) << m;
+    EXPECT_NEAR(reduction.sum_squared_error, sum, 1e-12 * sum) << m;
   }
 }
 
@@ -113,7 +166,7 @@ TEST(Reduce, ChordsOfHalfTurnsAreNeverKept) {
     checks.begin.push_back(0);
   }
   EXPECT_TRUE(std::isinf(chordError(keys, checks, 0, 2, 1.0)));
-  EXPECT_EQ(reduceKeys(keys, checks, 1.0).size(), 3u);
+  EXPECT_EQ(reduceKeys(keys, checks, 1.0).kept.size(), 3u);
 }
 
 }  // namespace
