@@ -172,6 +172,42 @@ void checkTimes(const RotationCurve& curve, double t0, double t1, std::vector<do
   std::sort(times.begin(), times.end());
 }
 
+// checkTimes with the curve's values there, q0 and q1 being its values at t0 and t1. On a slerp
+// chain a corner's value is its key, and the middle of a piece on one great circle (no key
+// strictly between its ends) is the normalised sum of the piece's ends: slerp at half the arc,
+// without its trigonometry.
+void checkPoints(const RotationCurve& curve, double t0, const Quat& q0, double t1, const Quat& q1, std::vector<double>& times, std::vector<Quat>& values) {
+  values.clear();
+  if (!isSlerpChain(curve)) {
+    checkTimes(curve, t0, t1, times);
+    for (double t : times) values.push_back(curve.at(t));
+    return;
+  }
+  times.clear();
+  const std::vector<double>& key_times = curve.track().times;
+  const auto [first, last] = keysInside(curve, t0, t1);
+  const size_t begin = static_cast<size_t>(first - key_times.begin()), end = static_cast<size_t>(last - key_times.begin());
+  // The end pieces reach past a key that snaps to t0 or t1, which keysInside leaves out.
+  const bool first_piece_whole = begin == 0 || key_times[begin - 1] <= t0;
+  const bool last_piece_whole = end == key_times.size() || key_times[end] >= t1;
+  double previous_time = t0;
+  const Quat* previous = &q0;
+  for (size_t k = begin; k <= end; ++k) {
+    const double next_time = k < end ? key_times[k] : t1;
+    const Quat& next = k < end ? curve.keys()[k] : q1;
+    const double middle = 0.5 * (previous_time + next_time);
+    const bool whole = (k > begin || first_piece_whole) && (k < end || last_piece_whole);
+    times.push_back(middle);
+    values.push_back(whole ? quatNormalize(*previous + next) : curve.at(middle));
+    if (k < end) {
+      times.push_back(next_time);
+      values.push_back(next);
+    }
+    previous_time = next_time;
+    previous = &next;
+  }
+}
+
 Quat matchSign(const Quat& previous, const Quat& q) { return quatDot(previous, q) < 0 ? -q : q; }
 
 // A time within keySnapSeconds of an input key is that key's time. `first` is the index of the
@@ -365,7 +401,8 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     std::vector<double> times;
     std::vector<Quat> values;
   } accepted;
-  std::vector<double> check_times;  // checkTimes' answer, its memory reused
+  std::vector<double> check_times;  // checkPoints' answer, its memory reused
+  std::vector<Quat> check_values;
   KeySequence dense;
   dense.times.reserve(grid.size());
   dense.values.reserve(grid.size());
@@ -392,16 +429,15 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       end_value = curve.at(t1);
       const Chord chord(start, end_value, t0, t1);
       const size_t begin = accepted.times.size();
-      checkTimes(curve, t0, t1, check_times);
-      for (double t : check_times) {
-        const Quat value = curve.at(t);
-        if (chordSquared(chord.at(t), value) > limit) {
+      checkPoints(curve, t0, start, t1, end_value, check_times, check_values);
+      for (size_t c = 0; c < check_times.size(); ++c) {
+        if (chordSquared(chord.at(check_times[c]), check_values[c]) > limit) {
           accepted.times.resize(begin);
           accepted.values.resize(begin);
           return true;
         }
-        accepted.times.push_back(t);
-        accepted.values.push_back(value);
+        accepted.times.push_back(check_times[c]);
+        accepted.values.push_back(check_values[c]);
       }
       accepted.intervals.push_back({t0, t1, begin});
       return false;
@@ -469,11 +505,9 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       checks.values.insert(checks.values.end(), accepted.values.begin() + static_cast<std::ptrdiff_t>(begin), accepted.values.begin() + static_cast<std::ptrdiff_t>(end));
       continue;
     }
-    checkTimes(curve, dense.times[k], dense.times[k + 1], check_times);
-    for (double t : check_times) {
-      checks.times.push_back(t);
-      checks.values.push_back(curve.at(t));
-    }
+    checkPoints(curve, dense.times[k], curve.at(dense.times[k]), dense.times[k + 1], curve.at(dense.times[k + 1]), check_times, check_values);
+    checks.times.insert(checks.times.end(), check_times.begin(), check_times.end());
+    checks.values.insert(checks.values.end(), check_values.begin(), check_values.end());
   }
 
   double sum_squared_error = 0;
