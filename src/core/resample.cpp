@@ -403,6 +403,13 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   } accepted;
   std::vector<double> check_times;  // checkPoints' answer, its memory reused
   std::vector<Quat> check_values;
+  if (options.tolerance_rad && !step) {
+    // checkPoints' count: a slerp chain's is one per interval and two per key inside one,
+    // another curve's at least kMinChecksPerInterval an interval.
+    const size_t expected = isSlerpChain(curve) ? grid.size() + 2 * curve.keys().size() : (kMinChecksPerInterval + 1) * grid.size();
+    accepted.times.reserve(expected);
+    accepted.values.reserve(expected);
+  }
   KeySequence dense;
   dense.times.reserve(grid.size());
   dense.values.reserve(grid.size());
