@@ -31,4 +31,9 @@ double squaredAngleFromChordSquared(double chord_squared);
 // The chordSquared of angle θ (infinite from π on, beyond any chordSquared).
 double chordSquaredFromAngle(double angle);
 
+// Whether a chord held to `tolerance` (an angle) at both ends of an arc, a piece of one great
+// circle with its ends `arc_chord` apart (|a − b| in 4-D), can stray from the arc inside by more
+// than 0.5% (in angle) over its larger end error: if not, the ends are all there is to check.
+bool arcNeedsMiddleCheck(double arc_chord, double tolerance);
+
 }  // namespace rotkey

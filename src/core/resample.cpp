@@ -175,8 +175,10 @@ void checkTimes(const RotationCurve& curve, double t0, double t1, std::vector<do
 // checkTimes with the curve's values there, q0 and q1 being its values at t0 and t1. On a slerp
 // chain a corner's value is its key, and the middle of a piece on one great circle (no key
 // strictly between its ends) is the normalised sum of the piece's ends: slerp at half the arc,
-// without its trigonometry.
-void checkPoints(const RotationCurve& curve, double t0, const Quat& q0, double t1, const Quat& q1, std::vector<double>& times, std::vector<Quat>& values) {
+// without its trigonometry. Checked against a tolerance, such a piece gets no middle at all
+// where arcNeedsMiddleCheck says its ends bound it.
+void checkPoints(const RotationCurve& curve, double t0, const Quat& q0, double t1, const Quat& q1, std::optional<double> tolerance,
+                 std::vector<double>& times, std::vector<Quat>& values) {
   values.clear();
   if (!isSlerpChain(curve)) {
     checkTimes(curve, t0, t1, times);
@@ -197,8 +199,13 @@ void checkPoints(const RotationCurve& curve, double t0, const Quat& q0, double t
     const Quat& next = k < end ? curve.keys()[k] : q1;
     const double middle = 0.5 * (previous_time + next_time);
     const bool whole = (k > begin || first_piece_whole) && (k < end || last_piece_whole);
-    times.push_back(middle);
-    values.push_back(whole ? quatNormalize(*previous + next) : curve.at(middle));
+    if (!whole) {
+      times.push_back(middle);
+      values.push_back(curve.at(middle));
+    } else if (!tolerance || arcNeedsMiddleCheck(quatLength(*previous - next), *tolerance)) {
+      times.push_back(middle);
+      values.push_back(quatNormalize(*previous + next));
+    }
     if (k < end) {
       times.push_back(next_time);
       values.push_back(next);
@@ -436,7 +443,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       end_value = curve.at(t1);
       const Chord chord(start, end_value, t0, t1);
       const size_t begin = accepted.times.size();
-      checkPoints(curve, t0, start, t1, end_value, check_times, check_values);
+      checkPoints(curve, t0, start, t1, end_value, options.tolerance_rad, check_times, check_values);
       for (size_t c = 0; c < check_times.size(); ++c) {
         if (chordSquared(chord.at(check_times[c]), check_values[c]) > limit) {
           accepted.times.resize(begin);
@@ -512,7 +519,8 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       checks.values.insert(checks.values.end(), accepted.values.begin() + static_cast<std::ptrdiff_t>(begin), accepted.values.begin() + static_cast<std::ptrdiff_t>(end));
       continue;
     }
-    checkPoints(curve, dense.times[k], curve.at(dense.times[k]), dense.times[k + 1], curve.at(dense.times[k + 1]), check_times, check_values);
+    checkPoints(curve, dense.times[k], curve.at(dense.times[k]), dense.times[k + 1], curve.at(dense.times[k + 1]), options.tolerance_rad, check_times,
+                check_values);
     checks.times.insert(checks.times.end(), check_times.begin(), check_times.end());
     checks.values.insert(checks.values.end(), check_values.begin(), check_values.end());
   }

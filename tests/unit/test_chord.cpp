@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "rotation_matchers.hpp"
 #include "rotkey/interpolate.hpp"
@@ -51,6 +52,53 @@ TEST(Chord, SquaredAngleIsTheAngleSquaredOnBothSidesOfWhereItsPolynomialStops) {
     const double expected = angleFromChordSquared(c) * angleFromChordSquared(c);
     EXPECT_NEAR(squaredAngleFromChordSquared(c), expected, 4e-16 * expected) << angle;
   }
+}
+
+// Two great-circle motions in step, A(s) = (cos s, 0, 0, sin s) and B(s) the same tilted by δ
+// out of A's plane, over s in [−α/2, α/2]: furthest apart in the middle, by 1/cos(α/2) of their
+// distance at the ends. The largest angle between them inside over the larger at the ends.
+double middleOverEnds(double alpha, double delta) {
+  const auto angle = [delta](double s) {
+    const Quat a(std::cos(s), 0, 0, std::sin(s)), b(std::cos(s) * std::cos(delta), std::cos(s) * std::sin(delta), 0, std::sin(s));
+    return angularDistance(a, b);
+  };
+  double inside = 0;
+  for (int j = 1; j < 100; ++j) inside = std::max(inside, angle(alpha * (j / 100.0 - 0.5)));
+  return inside / std::max(angle(-alpha / 2), angle(alpha / 2));
+}
+
+TEST(Chord, AnArcWithoutMiddleCheckStraysInsideNoMoreThanAtItsEnds) {
+  // Where the arc is short, the motions' distance inside is within 0.5% of the ends'; where it
+  // is long, it is not, and the arc's middle must be checked.
+  for (double alpha : {0.01, 0.1, 0.15}) {
+    const double chord = 2 * std::sin(alpha / 2), tolerance = 2 * 0.01;  // the ends' error, about
+    ASSERT_FALSE(arcNeedsMiddleCheck(chord, tolerance)) << alpha;
+    EXPECT_LE(middleOverEnds(alpha, 0.01), 1.005) << alpha;
+  }
+  EXPECT_GT(middleOverEnds(0.5, 0.01), 1.03);
+  EXPECT_TRUE(arcNeedsMiddleCheck(2 * std::sin(0.25), 0.02));
+  EXPECT_TRUE(arcNeedsMiddleCheck(0.01, 0.3));  // a chord this far off has no bound from its ends
+}
+
+// Random pairs of constant-speed great-circle motions, A over an arc and B within `tolerance`
+// of it at both ends: where the ends are all there is to check, B is within 0.5% of the larger
+// end error inside too.
+TEST(Chord, WhereAnArcNeedsNoMiddleCheckItsEndsBoundItsInside) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const auto randomRotation = [&](double angle) { return test::aboutAxis(glm::normalize(Vec3(unit(random), unit(random), unit(random)) + Vec3(0, 0, 1e-3)), angle); };
+  int bounded = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double arc = 0.4 * std::fabs(unit(random)), tolerance = 0.1 * std::fabs(unit(random));
+    const Quat a0 = randomRotation(3.0), a1 = quatMultiply(a0, randomRotation(arc));
+    const Quat b0 = quatMultiply(a0, randomRotation(tolerance)), b1 = quatMultiply(a1, randomRotation(tolerance));
+    if (arcNeedsMiddleCheck(quatLength(a0 - a1), tolerance)) continue;
+    ++bounded;
+    const Chord curve(a0, a1, 0, 1), chord(b0, b1, 0, 1);
+    const double ends = std::max(angularDistance(a0, b0), angularDistance(a1, b1));
+    for (int j = 1; j < 64; ++j) EXPECT_LE(angularDistance(curve.at(j / 64.0), chord.at(j / 64.0)), 1.005 * ends + 1e-15) << trial << " " << j;
+  }
+  EXPECT_GT(bounded, 500);
 }
 
 }  // namespace

@@ -73,6 +73,34 @@ TEST(Reduce, KeepsEndsAndStaysWithinToleranceAtEveryCheckPoint) {
   for (double t = 0; t <= 10; t += 1.0 / 997) EXPECT_LE(angularDistance(reduced.at(t), original.at(t)), *options.tolerance_rad * 1.001);
 }
 
+TEST(Reduce, SlerpKeysStayWithinToleranceBetweenCheckPointsToo) {
+  // Slerp keys 3° to 40° apart, on grids that fall on them and between them, with tolerances
+  // from 0.05° to 8°: where a piece between keys has no middle check point, its ends bound
+  // it. Played densely (50 times an input interval), the output is within the tolerance.
+  for (const double step : {0.05, 0.3, 0.7, 1.0}) {
+    std::vector<double> times;
+    std::vector<Quat> keys;
+    for (int k = 0; k <= 120; ++k) {
+      times.push_back(k / 30.0);
+      keys.push_back(quatMultiply(aboutAxis(Vec3(0, 1, 0), step * 3 * std::sin(k * 0.21)), aboutAxis(Vec3(1, 0, 0), step * k)));
+    }
+    const Track track = slerpTrack(times, keys);
+    const RotationCurve original(track);
+    for (const double fps : {30.0, 24.0}) {
+      for (const double degrees : {0.05, 0.5, 8.0}) {
+        ResampleOptions options;
+        options.tolerance_rad = degrees * kPi / 180;
+        const ResampledTrack r = resampleTrack(track, uniformGrid(0, 4, fps), options);
+        const RotationCurve reduced(r.track);
+        double worst = 0;
+        for (int j = 0; j <= 120 * 50; ++j) worst = std::max(worst, angularDistance(reduced.at(j / 1500.0), original.at(j / 1500.0)));
+        EXPECT_LE(worst, *options.tolerance_rad) << step << " " << fps << " " << degrees;
+        EXPECT_LE(r.report.max_error_rad, worst * (1 + 1e-9) + 1e-12) << step << " " << fps << " " << degrees;
+      }
+    }
+  }
+}
+
 TEST(Reduce, EveryKeptChordIsWithinToleranceThroughLongHoldsAndSlowDrifts) {
   // A hold of 1500 keys, drifts slow enough that long chords stay within tolerance (where the
   // reduction accepts a chord from the length of the path alone), a slow turn back, and
