@@ -177,8 +177,9 @@ void checkTimes(const RotationCurve& curve, double t0, double t1, std::vector<do
 // strictly between its ends) is the normalised sum of the piece's ends: slerp at half the arc,
 // without its trigonometry. Checked against a tolerance, such a piece gets no middle at all
 // where arcNeedsMiddleCheck says its ends bound it.
-void checkPoints(const RotationCurve& curve, double t0, const Quat& q0, double t1, const Quat& q1, std::optional<double> tolerance,
-                 std::vector<double>& times, std::vector<Quat>& values) {
+// p0 and p1 are the positions of t0 and t1 (locate()).
+void checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, const Quat& q0, double t1, SegmentPosition p1, const Quat& q1,
+                 std::optional<double> tolerance, std::vector<double>& times, std::vector<Quat>& values) {
   values.clear();
   if (!isSlerpChain(curve)) {
     checkTimes(curve, t0, t1, times);
@@ -187,8 +188,10 @@ void checkPoints(const RotationCurve& curve, double t0, const Quat& q0, double t
   }
   times.clear();
   const std::vector<double>& key_times = curve.track().times;
-  const auto [first, last] = keysInside(curve, t0, t1);
-  const size_t begin = static_cast<size_t>(first - key_times.begin()), end = static_cast<size_t>(last - key_times.begin());
+  // keysInside, from the keys the positions say are after t0 and up to t1.
+  size_t begin = t0 < key_times.front() ? 0 : p0.segment + 1, end = t1 > key_times.front() ? p1.segment + 1 : 0;
+  while (begin < end && key_times[begin] <= t0 + keySnapSeconds(t0)) ++begin;
+  while (end > begin && key_times[end - 1] >= t1 - keySnapSeconds(t1)) --end;
   // The end pieces reach past a key that snaps to t0 or t1, which keysInside leaves out.
   const bool first_piece_whole = begin == 0 || key_times[begin - 1] <= t0;
   const bool last_piece_whole = end == key_times.size() || key_times[end] >= t1;
@@ -437,13 +440,13 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     double end_time = std::numeric_limits<double>::quiet_NaN();
     Quat end_value;
     // Whether the chord strays from the curve at a check point; if not, its points are kept.
-    const auto strays = [&](double t0, double t1) {
-      const Quat start = t0 == end_time ? end_value : curve.at(t0);
+    const auto strays = [&](double t0, SegmentPosition p0, double t1, SegmentPosition p1) {
+      const Quat start = t0 == end_time ? end_value : curve.atSegment(p0.segment, p0.u);
       end_time = t1;
-      end_value = curve.at(t1);
+      end_value = curve.atSegment(p1.segment, p1.u);
       const Chord chord(start, end_value, t0, t1);
       const size_t begin = accepted.times.size();
-      checkPoints(curve, t0, start, t1, end_value, options.tolerance_rad, check_times, check_values);
+      checkPoints(curve, t0, p0, start, t1, p1, end_value, options.tolerance_rad, check_times, check_values);
       for (size_t c = 0; c < check_times.size(); ++c) {
         if (chordSquared(chord.at(check_times[c]), check_values[c]) > limit) {
           accepted.times.resize(begin);
@@ -456,7 +459,9 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       accepted.intervals.push_back({t0, t1, begin});
       return false;
     };
-    const auto too_far = [&](double t0, double t1) { return too_wide(t0, t1) || (options.tolerance_rad && strays(t0, t1)); };
+    const auto too_far = [&](double t0, double t1) {
+      return too_wide(t0, t1) || (options.tolerance_rad && strays(t0, curve.locate(t0), t1, curve.locate(t1)));
+    };
     if (!options.tolerance_rad && isSlerpChain(curve)) {
       // The common case in one pass; only an interval that may turn too far takes the
       // general path.
@@ -481,9 +486,10 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       for (size_t k = 1; k < grid.size(); ++k) {
         const SegmentPosition p = walk.position(grid[k]);
         const bool wide = segmentTurnBounds(curve, previous, p) >= kMaxSlerpSegmentRad && too_wide(grid[k - 1], grid[k]);
-        previous = p;
         if (wide) ++report.segments_split;
-        if (!wide && !(options.tolerance_rad && strays(grid[k - 1], grid[k]))) {
+        const bool split = wide || (options.tolerance_rad && strays(grid[k - 1], previous, grid[k], p));
+        previous = p;
+        if (!split) {
           // What appendSplit does once too_far says no, without asking again.
           const SegmentPosition sample = walk.samplePosition(grid[k]);
           appendKey(grid[k], curve.atSegment(sample.segment, sample.u), dense);
@@ -519,8 +525,9 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       checks.values.insert(checks.values.end(), accepted.values.begin() + static_cast<std::ptrdiff_t>(begin), accepted.values.begin() + static_cast<std::ptrdiff_t>(end));
       continue;
     }
-    checkPoints(curve, dense.times[k], curve.at(dense.times[k]), dense.times[k + 1], curve.at(dense.times[k + 1]), options.tolerance_rad, check_times,
-                check_values);
+    const double t0 = dense.times[k], t1 = dense.times[k + 1];
+    const SegmentPosition p0 = curve.locate(t0), p1 = curve.locate(t1);
+    checkPoints(curve, t0, p0, curve.atSegment(p0.segment, p0.u), t1, p1, curve.atSegment(p1.segment, p1.u), options.tolerance_rad, check_times, check_values);
     checks.times.insert(checks.times.end(), check_times.begin(), check_times.end());
     checks.values.insert(checks.values.end(), check_values.begin(), check_values.end());
   }
