@@ -15,10 +15,12 @@ constexpr double kPolynomialMaxAngle = 0.25;
 
 // atan2(difference, sum) for the lengths |a − b| and |a + b| of two unit quaternions: half
 // the angle between them. Up to half of kPolynomialMaxAngle, r = difference/sum is at most
-// 0.126 and atan r = r − r³/3 + r⁵/5 − … needs ten terms to leave out less than 1e-18 of it.
+// 0.126 and atan r = r − r³/3 + r⁵/5 − … needs ten terms to leave out less than 1e-18 of it;
+// up to r² = 1e-3 (keys 7° apart), six.
 double halfAngle(double difference, double sum) {
   if (!(difference <= sum * 0.1257)) return std::atan2(difference, sum);
   const double r = difference / sum, r2 = r * r;
+  if (r2 <= 1e-3) return r * (1 - r2 * (1.0 / 3 - r2 * (1.0 / 5 - r2 * (1.0 / 7 - r2 * (1.0 / 9 - r2 * (1.0 / 11))))));
   return r * (1 - r2 * (1.0 / 3 - r2 * (1.0 / 5 - r2 * (1.0 / 7 - r2 * (1.0 / 9 - r2 * (1.0 / 11 - r2 * (1.0 / 13 - r2 * (1.0 / 15 - r2 * (1.0 / 17 - r2 * (1.0 / 19))))))))));
 }
 
