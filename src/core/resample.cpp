@@ -245,8 +245,11 @@ class GridWalk {
     if (t == keys_[k]) return {k, 0.0};  // what the division gives, without it: grids often fall on keys
     return {k, (t - keys_[k]) / (keys_[k + 1] - keys_[k])};
   }
-  // The position of the time sampleGrid samples for grid time t.
-  SegmentPosition samplePosition(double t) { return position(snapToKey(keys_, firstFrom(t - keySnapSeconds(t)), t)); }
+  // The position of the time sampleGrid samples for grid time t, whose own position is `at_t`.
+  SegmentPosition samplePosition(double t, SegmentPosition at_t) {
+    const double sampled = snapToKey(keys_, firstFrom(t - keySnapSeconds(t)), t);
+    return sampled == t ? at_t : position(sampled);
+  }
 
  private:
   // std::lower_bound and std::upper_bound, from where the last question left them.
@@ -491,7 +494,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
         previous = p;
         if (!split) {
           // What appendSplit does once too_far says no, without asking again.
-          const SegmentPosition sample = walk.samplePosition(grid[k]);
+          const SegmentPosition sample = walk.samplePosition(grid[k], p);
           appendKey(grid[k], curve.atSegment(sample.segment, sample.u), dense);
         } else {
           appendSplit(curve, grid[k - 1], grid[k], dense, 0, options.float32_times, too_far);
