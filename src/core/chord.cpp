@@ -26,6 +26,11 @@ double halfAngle(double difference, double sum) {
 
 void smallSinCos(double x, double* sine, double* cosine) {
   const double x2 = x * x;
+  if (x2 <= 0.0025) {  // |x| ≤ 0.05 (a chord of 5.7°): x¹¹/11! and x¹⁰/10! are below 1e-19
+    *sine = x * (1 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880)))));
+    *cosine = 1 + x2 * (-0.5 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320))));
+    return;
+  }
   *sine = x * (1 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 + x2 * (-1.0 / 39916800 + x2 * (1.0 / 6227020800.0)))))));
   *cosine = 1 + x2 * (-0.5 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320 + x2 * (-1.0 / 3628800 + x2 * (1.0 / 479001600))))));
 }
