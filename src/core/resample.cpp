@@ -172,12 +172,11 @@ void checkTimes(const RotationCurve& curve, double t0, double t1, std::vector<do
   std::sort(times.begin(), times.end());
 }
 
-// checkTimes with the curve's values there, q0 and q1 being its values at t0 and t1. On a slerp
-// chain a corner's value is its key, and the middle of a piece on one great circle (no key
-// strictly between its ends) is the normalised sum of the piece's ends: slerp at half the arc,
-// without its trigonometry. Checked against a tolerance, such a piece gets no middle at all
-// where arcNeedsMiddleCheck says its ends bound it.
-// p0 and p1 are the positions of t0 and t1 (locate()).
+// checkTimes with the curve's values there; p0, q0 and p1, q1 are the positions (locate()) and
+// values of the curve at t0 and t1. On a slerp chain a corner's value is its key, and the middle
+// of a piece on one great circle (no key strictly between its ends) is the normalised sum of the
+// piece's ends: slerp at half the arc, without its trigonometry. Checked against a tolerance,
+// such a piece gets no middle at all where arcNeedsMiddleCheck says its ends bound it.
 void checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, const Quat& q0, double t1, SegmentPosition p1, const Quat& q1,
                  std::optional<double> tolerance, std::vector<double>& times, std::vector<Quat>& values) {
   values.clear();
@@ -537,6 +536,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
 
   double sum_squared_error = 0;
   size_t points_measured = 0;
+  bool measured = false;  // by the reduction
   KeySequence keys;
   if (!options.tolerance_rad) keys = measuring ? dense : std::move(dense);  // the measurement below needs dense
   if (options.tolerance_rad) {
@@ -557,6 +557,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       report.max_error_rad = reduction.max_error_rad;
       sum_squared_error = reduction.sum_squared_error;
       points_measured = dense.times.size() + checks.times.size();
+      measured = true;
     }
     keys = KeySequence{};
     for (size_t k : kept) {
@@ -582,7 +583,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     sum_squared_error += e * e;
     ++points_measured;
   };
-  if (measuring && points_measured == 0) {
+  if (measuring && !measured) {
     for (size_t k = 0; k < dense.times.size(); ++k) measure(dense.times[k], dense.values[k]);
     for (size_t c = 0; c < checks.times.size(); ++c) measure(checks.times[c], checks.values[c]);
   }
