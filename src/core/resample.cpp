@@ -70,14 +70,8 @@ class SlerpPlayback {
   size_t chord_segment_ = 0;
 };
 
-// std::upper_bound and std::lower_bound over the curve's key times, from its locate hint: the
-// grid walks forward, so these are a step or two instead of a search of all keys.
-size_t firstKeyAfter(const RotationCurve& curve, double x) {
-  const std::vector<double>& keys = curve.track().times;
-  if (keys.empty() || x < keys.front()) return 0;
-  return std::min(keys.size(), curve.locate(x).segment + 1);
-}
-
+// std::lower_bound over the curve's key times, from its locate hint: the grid walks forward,
+// so this is a step or two instead of a search of all keys.
 size_t firstKeyFrom(const RotationCurve& curve, double x) {
   const std::vector<double>& keys = curve.track().times;
   if (keys.empty() || x <= keys.front()) return 0;
@@ -86,11 +80,22 @@ size_t firstKeyFrom(const RotationCurve& curve, double x) {
   return keys[k] == x ? k : k + 1;
 }
 
-// The input keys strictly inside (t0, t1), not counting those that snap to either end.
+// The input keys strictly inside (t0, t1), not counting those that snap to either end, as
+// indices [begin, end), from p0 and p1, the positions (locate()) of t0 and t1: the keys after
+// t0 and up to t1 are known from them, and only those that snap need a look.
+std::pair<size_t, size_t> keyIndicesInside(const std::vector<double>& keys, double t0, SegmentPosition p0, double t1, SegmentPosition p1) {
+  if (keys.empty()) return {0, 0};
+  size_t begin = t0 < keys.front() ? 0 : p0.segment + 1, end = t1 > keys.front() ? p1.segment + 1 : 0;
+  while (begin < end && keys[begin] <= t0 + keySnapSeconds(t0)) ++begin;
+  while (end > begin && keys[end - 1] >= t1 - keySnapSeconds(t1)) --end;
+  return {begin, std::max(begin, end)};
+}
+
+// The same as iterators, located from the curve's hint.
 std::pair<std::vector<double>::const_iterator, std::vector<double>::const_iterator> keysInside(const RotationCurve& curve, double t0, double t1) {
   const std::vector<double>& keys = curve.track().times;
-  const auto first = keys.begin() + static_cast<std::ptrdiff_t>(firstKeyAfter(curve, t0 + keySnapSeconds(t0)));
-  return {first, std::max(first, keys.begin() + static_cast<std::ptrdiff_t>(firstKeyFrom(curve, t1 - keySnapSeconds(t1))))};
+  const auto [begin, end] = keyIndicesInside(keys, t0, curve.locate(t0), t1, curve.locate(t1));
+  return {keys.begin() + static_cast<std::ptrdiff_t>(begin), keys.begin() + static_cast<std::ptrdiff_t>(end)};
 }
 
 double arcLength(const RotationCurve& curve, double t0, double t1) {
@@ -187,10 +192,7 @@ void checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, cons
   }
   times.clear();
   const std::vector<double>& key_times = curve.track().times;
-  // keysInside, from the keys the positions say are after t0 and up to t1.
-  size_t begin = t0 < key_times.front() ? 0 : p0.segment + 1, end = t1 > key_times.front() ? p1.segment + 1 : 0;
-  while (begin < end && key_times[begin] <= t0 + keySnapSeconds(t0)) ++begin;
-  while (end > begin && key_times[end - 1] >= t1 - keySnapSeconds(t1)) --end;
+  const auto [begin, end] = keyIndicesInside(key_times, t0, p0, t1, p1);
   // The end pieces reach past a key that snaps to t0 or t1, which keysInside leaves out.
   const bool first_piece_whole = begin == 0 || key_times[begin - 1] <= t0;
   const bool last_piece_whole = end == key_times.size() || key_times[end] >= t1;
