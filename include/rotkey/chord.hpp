@@ -7,18 +7,21 @@
 
 namespace rotkey {
 
-// Slerp from a (at time t0) to b (at t1, sign-matched to a) as a·cos x + p·sin x, with p the
-// unit quaternion perpendicular to a in their plane and x from 0 to the angle between them.
+// Slerp from a (at time t0) to b (at t1, sign-matched to a) as a·cos(u x) + p·sin(u x), with p
+// the unit quaternion perpendicular to a in their plane, x the angle between them and u from 0
+// to 1.
 class Chord {
  public:
   Chord(const Quat& a, const Quat& b, double t0, double t1);
   Quat at(double t) const;
   // The angle between the two rotations (twice the 4-D angle the chord spans): angularDistance.
-  double rotationAngle() const { return 2 * angle_; }
+  double rotationAngle() const;
 
  private:
-  Quat start_, perpendicular_;
-  double angle_, t0_, inverse_span_;
+  Quat start_;
+  Quat direction_;        // p · x
+  double angle_squared_;  // x²
+  double t0_, inverse_span_;
 };
 
 // |a − b|² with b's sign matched to a: for unit quaternions 4·sin²(θ/4), θ the angle between

@@ -8,56 +8,78 @@ namespace rotkey {
 
 namespace {
 
-// Up to this angle, sin and cos by their Taylor polynomials: the first terms left out
-// (x¹⁵/15!, x¹⁴/14!) are below 1e-19 of the result, and seven multiply-adds each are a fifth
-// of a sincos call. The reduction and the refinement test short chords, at many points each.
+// Up to this 4-D angle, sin and cos by their Taylor polynomials (sinOverRoot, cosOfRoot):
+// seven multiply-adds each are a fifth of a sincos call. The reduction and the refinement test
+// short chords, at many points each.
 constexpr double kPolynomialMaxAngle = 0.25;
 
 // atan2(difference, sum) for the lengths |a − b| and |a + b| of two unit quaternions: half
 // the angle between them. Up to half of kPolynomialMaxAngle, r = difference/sum is at most
-// 0.126 and atan r = r − r³/3 + r⁵/5 − … needs ten terms to leave out less than 1e-18 of it;
-// up to r² = 1e-3 (keys 7° apart), six.
+// 0.126 and atan r = r − r³/3 + r⁵/5 − … needs ten terms to leave out less than 1e-18 of it.
 double halfAngle(double difference, double sum) {
   if (!(difference <= sum * 0.1257)) return std::atan2(difference, sum);
   const double r = difference / sum, r2 = r * r;
-  if (r2 <= 1e-3) return r * (1 - r2 * (1.0 / 3 - r2 * (1.0 / 5 - r2 * (1.0 / 7 - r2 * (1.0 / 9 - r2 * (1.0 / 11))))));
   return r * (1 - r2 * (1.0 / 3 - r2 * (1.0 / 5 - r2 * (1.0 / 7 - r2 * (1.0 / 9 - r2 * (1.0 / 11 - r2 * (1.0 / 13 - r2 * (1.0 / 15 - r2 * (1.0 / 17 - r2 * (1.0 / 19))))))))));
 }
 
-void smallSinCos(double x, double* sine, double* cosine) {
-  const double x2 = x * x;
-  if (x2 <= 0.0025) {  // |x| ≤ 0.05 (a chord of 5.7°): x¹¹/11! and x¹⁰/10! are below 1e-19
-    *sine = x * (1 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880)))));
-    *cosine = 1 + x2 * (-0.5 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320))));
-    return;
-  }
-  *sine = x * (1 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 + x2 * (-1.0 / 39916800 + x2 * (1.0 / 6227020800.0)))))));
-  *cosine = 1 + x2 * (-0.5 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320 + x2 * (-1.0 / 3628800 + x2 * (1.0 / 479001600))))));
+// sin(√y)/√y and cos √y by their Taylor polynomials in y = x², for y up to kPolynomialMaxAngle²:
+// the first terms left out are below 1e-19 of the result (y⁷/15! and y⁷/14! at the top; below
+// y = 0.0025, x of 0.05 or a rotation of 5.7°, two terms fewer leave out y⁵/11! and y⁵/10!).
+double sinOverRoot(double y) {
+  if (y <= 0.0025) return 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880))));
+  return 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880 + y * (-1.0 / 39916800 + y * (1.0 / 6227020800.0))))));
+}
+
+double cosOfRoot(double y) {
+  if (y <= 0.0025) return 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720 + y * (1.0 / 40320))));
+  return 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720 + y * (1.0 / 40320 + y * (-1.0 / 3628800 + y * (1.0 / 479001600))))));
+}
+
+// Up to this 4-D chord squared c (a rotation of 11.5°), a chord is set up from c by two series
+// alone, both in c and evaluated side by side: no square root, no division, no arctangent. The
+// reduction and the refinement set up a chord for every few points they test, and wait for it.
+constexpr double kSeriesMaxChordSquared = 0.01;
+
+// x / sin x for the 4-D angle x of the chord c: with s = sin(x/2) = √c/2 it is
+// asin s / (s √(1 − s²)) = Σ 4ⁿ (n!)² / (2n + 1)! · s²ⁿ. Up to c = kSeriesMaxChordSquared,
+// s² ≤ 0.0025 and the terms left out are below 2e-19 of the sum.
+double angleOverSineFromChordSquared(double c) {
+  const double w = c / 4;
+  return 1 + w * (2.0 / 3 + w * (8.0 / 15 + w * (16.0 / 35 + w * (128.0 / 315 + w * (256.0 / 693 + w * (1024.0 / 3003))))));
 }
 
 }  // namespace
 
 Chord::Chord(const Quat& a, const Quat& b, double t0, double t1) : start_(a), t0_(t0), inverse_span_(1.0 / (t1 - t0)) {
   const Quat bb = quatDot(a, b) < 0 ? -b : b;
-  // The 4-D angle between a and bb, accurate at both ends (see angularDistance).
-  angle_ = 2 * halfAngle(quatLength(a - bb), quatLength(a + bb));
-  // bb less its part along a; for nearly equal keys both are tiny and so is sin x, so the
-  // rounding of the direction does not show.
+  const Quat difference = a - bb;
+  const double chord_squared = quatDot(difference, difference);
+  // bb less its part along a: p · sin x.
   const Quat along = bb - a * quatDot(a, bb);
+  if (chord_squared <= kSeriesMaxChordSquared) {
+    // The 4-D angle is half the rotation angle.
+    angle_squared_ = squaredAngleFromChordSquared(chord_squared) / 4;
+    direction_ = along * angleOverSineFromChordSquared(chord_squared);
+    return;
+  }
+  // The 4-D angle between a and bb, accurate at both ends (see angularDistance).
+  const double angle = 2 * halfAngle(quatLength(difference), quatLength(a + bb));
+  angle_squared_ = angle * angle;
+  // For nearly equal keys `along` is tiny and so is sin x, so the rounding of its direction
+  // does not show.
   const double length = quatLength(along);
-  perpendicular_ = length > 0 ? along * (1.0 / length) : Quat(0, 0, 0, 0);
+  direction_ = length > 0 ? along * (angle / length) : Quat(0, 0, 0, 0);
 }
 
+double Chord::rotationAngle() const { return 2 * std::sqrt(angle_squared_); }
+
 Quat Chord::at(double t) const {
-  const double x = angle_ * ((t - t0_) * inverse_span_);
-  double sine, cosine;
-  if (std::fabs(x) <= kPolynomialMaxAngle) {
-    smallSinCos(x, &sine, &cosine);
-  } else {
-    sine = std::sin(x);
-    cosine = std::cos(x);
-  }
-  return start_ * cosine + perpendicular_ * sine;
+  const double u = (t - t0_) * inverse_span_;
+  const double y = u * u * angle_squared_;  // (u x)²
+  // p · sin(u x) = direction_ · sin(u x) / x.
+  if (y <= kPolynomialMaxAngle * kPolynomialMaxAngle) return start_ * cosOfRoot(y) + direction_ * (u * sinOverRoot(y));
+  const double angle = std::sqrt(angle_squared_);
+  return start_ * std::cos(u * angle) + direction_ * (std::sin(u * angle) / angle);
 }
 
 double chordSquared(const Quat& a, const Quat& b) {

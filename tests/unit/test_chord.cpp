@@ -20,9 +20,10 @@ std::pair<Quat, Quat> pairApart(double angle) {
 }
 
 TEST(Chord, IsSlerpOnBothSidesOfWhereItsPolynomialsStop) {
-  // Rotation angles from 1e-9 rad to 170°: the chord's 4-D angle is half of each, so the
-  // polynomial sine and arctangent (up to 0.25 rad of 4-D angle) and the library's both run.
-  for (double angle : {1e-9, 1e-5, 0.01, 0.1, 0.126, 0.127, 0.3, 0.49, 0.5, 0.51, 0.8, 1.5, 3.0}) {
+  // Rotation angles from 1e-9 rad to 170°: the chord's 4-D angle is half of each, so the chord
+  // set up by series (up to 0.2 rad of rotation), the polynomial sine and arctangent (up to
+  // 0.25 rad of 4-D angle) and the library's all run.
+  for (double angle : {1e-9, 1e-5, 0.01, 0.1, 0.126, 0.127, 0.2, 0.2003, 0.3, 0.49, 0.5, 0.51, 0.8, 1.5, 3.0}) {
     const auto [a, b] = pairApart(angle);
     const Chord chord(a, b, 2.0, 2.5);
     EXPECT_NEAR(chord.rotationAngle(), angularDistance(a, b), 1e-15 * (1 + angle)) << angle;
