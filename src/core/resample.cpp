@@ -149,15 +149,14 @@ bool turnsTooFar(const RotationCurve& curve, double t0, double t1) {
   return arcLength(curve, t0, t1) >= kMaxSlerpSegmentRad;
 }
 
-// The check points strictly inside (t0, t1), sorted, into `times`. A chain of arcs is checked
-// at its corners and the middle of every piece (two constant-speed great-circle motions part
-// by an amount that is, to second order, linear in time on each piece, so the largest error
-// is at a piece end). Other curves are checked at kMinChecksPerInterval points or more (no
-// more than kMaxCheckSpacingRad of turn apart) plus every input key. Step curves are not
+// The check points strictly inside (t0, t1), sorted, appended to `times`. A chain of arcs is
+// checked at its corners and the middle of every piece (two constant-speed great-circle motions
+// part by an amount that is, to second order, linear in time on each piece, so the largest
+// error is at a piece end). Other curves are checked at kMinChecksPerInterval points or more
+// (no more than kMaxCheckSpacingRad of turn apart) plus every input key. Step curves are not
 // checked at their own keys: there they jump, and a grid time one rounding step away is no
 // error.
 void checkTimes(const RotationCurve& curve, double t0, double t1, std::vector<double>& times) {
-  times.clear();
   const auto [first, last] = keysInside(curve, t0, t1);
   if (piecewiseGeodesic(curve)) {
     double previous = t0;
@@ -171,52 +170,72 @@ void checkTimes(const RotationCurve& curve, double t0, double t1, std::vector<do
   }
   const double arc = arcLength(curve, t0, t1);
   const int count = std::min(kMaxChecksPerInterval, std::max(kMinChecksPerInterval, static_cast<int>(std::ceil(arc / kMaxCheckSpacingRad))));
-  times.reserve(count + static_cast<size_t>(last - first));
+  const auto from = static_cast<std::ptrdiff_t>(times.size());
+  times.reserve(times.size() + count + static_cast<size_t>(last - first));
   for (int j = 1; j <= count; ++j) times.push_back(t0 + (t1 - t0) * j / (count + 1));
   times.insert(times.end(), first, last);
-  std::sort(times.begin(), times.end());
+  std::sort(times.begin() + from, times.end());
 }
 
-// checkTimes with the curve's values there; p0, q0 and p1, q1 are the positions (locate()) and
-// values of the curve at t0 and t1. On a slerp chain a corner's value is its key, and the middle
-// of a piece on one great circle (no key strictly between its ends) is the normalised sum of the
-// piece's ends: slerp at half the arc, without its trigonometry. Checked against a tolerance,
-// such a piece gets no middle at all where arcNeedsMiddleCheck says its ends bound it.
-void checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, const Quat& q0, double t1, SegmentPosition p1, const Quat& q1,
-                 std::optional<double> tolerance, std::vector<double>& times, std::vector<Quat>& values) {
-  values.clear();
-  if (!isSlerpChain(curve)) {
-    checkTimes(curve, t0, t1, times);
-    for (double t : times) values.push_back(curve.at(t));
-    return;
-  }
-  times.clear();
+// checkTimes with the curve's values there, appended to `times` and `values`; p0, q0 and p1,
+// q1 are the positions (locate()) and values of the curve at t0 and t1. Returns an upper bound
+// of the angle the curve turns within (t0, t1) where the points give one for free, or +inf.
+//
+// On a slerp chain the points are the corners (the keys strictly inside) and the middles of the
+// pieces between them, each one great-circle arc: a corner's value is its key, a middle's the
+// normalised sum of its piece's ends (slerp at half the arc, without its trigonometry), and a
+// piece turns at most π times its chord. Checked against a tolerance, a piece gets no middle
+// where arcNeedsMiddleCheck says its ends bound it. Keys that snap to t0 but come after it (or
+// to t1, before it) are corners too, without points of their own, like every key that snaps:
+// the pieces start at the last of them (end at the first), and the slivers beyond, shorter
+// than the snap, add to the turn only.
+double checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, const Quat& q0, double t1, SegmentPosition p1, const Quat& q1,
+                   std::optional<double> tolerance, std::vector<double>& times, std::vector<Quat>& values) {
   const std::vector<double>& key_times = curve.track().times;
-  const auto [begin, end] = keyIndicesInside(key_times, t0, p0, t1, p1);
-  // The end pieces reach past a key that snaps to t0 or t1, which keysInside leaves out.
-  const bool first_piece_whole = begin == 0 || key_times[begin - 1] <= t0;
-  const bool last_piece_whole = end == key_times.size() || key_times[end] >= t1;
-  double previous_time = t0;
+  if (!isSlerpChain(curve) || key_times.empty()) {
+    const size_t first = times.size();
+    checkTimes(curve, t0, t1, times);
+    for (size_t c = first; c < times.size(); ++c) values.push_back(curve.at(times[c]));
+    return std::numeric_limits<double>::infinity();
+  }
+  const std::vector<Quat>& keys = curve.keys();
+  const size_t after_t0 = key_times[p0.segment] > t0 ? p0.segment : p0.segment + 1;  // the first key after t0
+  const size_t from_t1 = key_times[p1.segment] >= t1 ? p1.segment : p1.segment + 1;  // the first key at t1 or later
+  // The keys with points, [begin, end): where the snaps of t0 and t1 overlap, none.
+  const auto [inside_begin, inside_end] = keyIndicesInside(key_times, t0, p0, t1, p1);
+  const size_t begin = std::min(inside_begin, from_t1), end = std::max(begin, std::min(inside_end, from_t1));
+  double chords = 0;
   const Quat* previous = &q0;
-  for (size_t k = begin; k <= end; ++k) {
-    const double next_time = k < end ? key_times[k] : t1;
-    const Quat& next = k < end ? curve.keys()[k] : q1;
-    const double middle = 0.5 * (previous_time + next_time);
-    const bool whole = (k > begin || first_piece_whole) && (k < end || last_piece_whole);
-    if (!whole) {
-      times.push_back(middle);
-      values.push_back(curve.at(middle));
-    } else if (!tolerance || arcNeedsMiddleCheck(quatLength(*previous - next), *tolerance)) {
-      times.push_back(middle);
+  double previous_time = t0;
+  const auto sliver = [&](size_t k) {
+    chords += quatLength(*previous - keys[k]);
+    previous = &keys[k];
+    previous_time = key_times[k];
+  };
+  const auto piece = [&](double next_time, const Quat& next) {
+    const double chord = quatLength(*previous - next);
+    chords += chord;
+    if (!tolerance || arcNeedsMiddleCheck(chord, *tolerance)) {
+      times.push_back(0.5 * (previous_time + next_time));
       values.push_back(quatNormalize(*previous + next));
     }
-    if (k < end) {
-      times.push_back(next_time);
-      values.push_back(next);
-    }
-    previous_time = next_time;
     previous = &next;
+    previous_time = next_time;
+  };
+  for (size_t k = after_t0; k < begin; ++k) sliver(k);
+  for (size_t k = begin; k < end; ++k) {
+    piece(key_times[k], keys[k]);
+    times.push_back(key_times[k]);
+    values.push_back(keys[k]);
   }
+  if (end < from_t1) {
+    piece(key_times[end], keys[end]);
+    for (size_t k = end + 1; k < from_t1; ++k) sliver(k);
+    chords += quatLength(*previous - q1);
+  } else {
+    piece(t1, q1);
+  }
+  return kPi * chords;
 }
 
 Quat matchSign(const Quat& previous, const Quat& q) { return quatDot(previous, q) < 0 ? -q : q; }
@@ -415,8 +434,6 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     std::vector<double> times;
     std::vector<Quat> values;
   } accepted;
-  std::vector<double> check_times;  // checkPoints' answer, its memory reused
-  std::vector<Quat> check_values;
   if (options.tolerance_rad && !step) {
     // checkPoints' count: a slerp chain's is one per interval and two per key inside one,
     // another curve's at least kMinChecksPerInterval an interval.
@@ -439,32 +456,36 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     // so are segments whose chord strays from the curve at a check point.
     const auto too_wide = [&](double t0, double t1) { return turnsTooFar(curve, t0, t1); };
     const double limit = options.tolerance_rad ? chordSquaredFromAngle(*options.tolerance_rad * kToleranceMargin) : 0;
-    // The curve at the end of the last interval strays() was asked about, where the next one
-    // mostly starts.
+    // The curve at the end of the last interval needs_split() was asked about, where the next
+    // one mostly starts.
     double end_time = std::numeric_limits<double>::quiet_NaN();
     Quat end_value;
-    // Whether the chord strays from the curve at a check point; if not, its points are kept.
-    const auto strays = [&](double t0, SegmentPosition p0, double t1, SegmentPosition p1) {
+    // With a tolerance: whether (t0, t1) must be split because the curve turns too far within it
+    // (then *wide) or the chord strays from the curve at a check point; if not, its points are
+    // kept. Check points come first: on a slerp chain they bound the turn too.
+    const auto needs_split = [&](double t0, SegmentPosition p0, double t1, SegmentPosition p1, bool* wide) {
       const Quat start = t0 == end_time ? end_value : curve.atSegment(p0.segment, p0.u);
       end_time = t1;
       end_value = curve.atSegment(p1.segment, p1.u);
-      const Chord chord(start, end_value, t0, t1);
       const size_t begin = accepted.times.size();
-      checkPoints(curve, t0, p0, start, t1, p1, end_value, options.tolerance_rad, check_times, check_values);
-      for (size_t c = 0; c < check_times.size(); ++c) {
-        if (chordSquared(chord.at(check_times[c]), check_values[c]) > limit) {
-          accepted.times.resize(begin);
-          accepted.values.resize(begin);
-          return true;
+      const double turn = checkPoints(curve, t0, p0, start, t1, p1, end_value, options.tolerance_rad, accepted.times, accepted.values);
+      *wide = turn >= kMaxSlerpSegmentRad && segmentTurnBounds(curve, p0, p1) >= kMaxSlerpSegmentRad && too_wide(t0, t1);
+      if (!*wide) {
+        const Chord chord(start, end_value, t0, t1);
+        size_t c = begin;
+        while (c < accepted.times.size() && chordSquared(chord.at(accepted.times[c]), accepted.values[c]) <= limit) ++c;
+        if (c == accepted.times.size()) {
+          accepted.intervals.push_back({t0, t1, begin});
+          return false;
         }
-        accepted.times.push_back(check_times[c]);
-        accepted.values.push_back(check_values[c]);
       }
-      accepted.intervals.push_back({t0, t1, begin});
-      return false;
+      accepted.times.resize(begin);
+      accepted.values.resize(begin);
+      return true;
     };
     const auto too_far = [&](double t0, double t1) {
-      return too_wide(t0, t1) || (options.tolerance_rad && strays(t0, curve.locate(t0), t1, curve.locate(t1)));
+      bool wide;
+      return options.tolerance_rad ? needs_split(t0, curve.locate(t0), t1, curve.locate(t1), &wide) : too_wide(t0, t1);
     };
     if (!options.tolerance_rad && isSlerpChain(curve)) {
       // The common case in one pass; only an interval that may turn too far takes the
@@ -489,14 +510,20 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       SegmentPosition previous = walk.position(grid[0]);
       for (size_t k = 1; k < grid.size(); ++k) {
         const SegmentPosition p = walk.position(grid[k]);
-        const bool wide = segmentTurnBounds(curve, previous, p) >= kMaxSlerpSegmentRad && too_wide(grid[k - 1], grid[k]);
+        bool wide, split;
+        if (options.tolerance_rad) {
+          split = needs_split(grid[k - 1], previous, grid[k], p, &wide);
+        } else {
+          split = wide = segmentTurnBounds(curve, previous, p) >= kMaxSlerpSegmentRad && too_wide(grid[k - 1], grid[k]);
+        }
         if (wide) ++report.segments_split;
-        const bool split = wide || (options.tolerance_rad && strays(grid[k - 1], previous, grid[k], p));
         previous = p;
         if (!split) {
-          // What appendSplit does once too_far says no, without asking again.
+          // What appendSplit does once too_far says no, without asking again; needs_split()
+          // found the curve at grid[k] already, unless the sample snaps to a key.
           const SegmentPosition sample = walk.samplePosition(grid[k], p);
-          appendKey(grid[k], curve.atSegment(sample.segment, sample.u), dense);
+          const bool found = end_time == grid[k] && sample.segment == p.segment && sample.u == p.u;
+          appendKey(grid[k], found ? end_value : curve.atSegment(sample.segment, sample.u), dense);
         } else {
           appendSplit(curve, grid[k - 1], grid[k], dense, 0, options.float32_times, too_far);
         }
@@ -531,9 +558,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     }
     const double t0 = dense.times[k], t1 = dense.times[k + 1];
     const SegmentPosition p0 = curve.locate(t0), p1 = curve.locate(t1);
-    checkPoints(curve, t0, p0, curve.atSegment(p0.segment, p0.u), t1, p1, curve.atSegment(p1.segment, p1.u), options.tolerance_rad, check_times, check_values);
-    checks.times.insert(checks.times.end(), check_times.begin(), check_times.end());
-    checks.values.insert(checks.values.end(), check_values.begin(), check_values.end());
+    checkPoints(curve, t0, p0, curve.atSegment(p0.segment, p0.u), t1, p1, curve.atSegment(p1.segment, p1.u), options.tolerance_rad, checks.times, checks.values);
   }
 
   double sum_squared_error = 0;

@@ -185,6 +185,54 @@ TEST(Reduce, ReportsTheErrorOfSlerpThroughTheKeptKeysAtEveryPoint) {
   }
 }
 
+TEST(Reduce, KeysThatSnapToGridTimesBoundThePiecesNextToThem) {
+  // Keys at 120 Hz with times rounded to float32, as glTF stores them, on a 60 fps grid: every
+  // other key snaps to a grid time, a rounding step before or after it, and the pieces next to
+  // a grid time start or end at that key. Played densely, the output is within the tolerance.
+  std::vector<double> times;
+  std::vector<Quat> keys;
+  for (int k = 0; k <= 600; ++k) {
+    const double t = static_cast<float>(k / 120.0);
+    times.push_back(t);
+    keys.push_back(quatMultiply(aboutAxis(Vec3(0, 1, 0), 2 * std::sin(3 * t)), aboutAxis(Vec3(1, 0, 0), 1.5 * t)));
+  }
+  const Track track = slerpTrack(times, keys);
+  const RotationCurve original(track);
+  int snapped_after = 0;
+  const std::vector<double> grid = uniformGrid(0, times.back(), 60);
+  for (size_t k = 0; k < grid.size(); ++k) snapped_after += times[2 * k] > grid[k];
+  ASSERT_GT(snapped_after, 20);
+  for (const double degrees : {0.02, 0.1, 1.0}) {
+    ResampleOptions options;
+    options.tolerance_rad = degrees * kPi / 180;
+    const ResampledTrack r = resampleTrack(track, grid, options);
+    const RotationCurve reduced(r.track);
+    double worst = 0;
+    for (int j = 0; j <= 600 * 40; ++j) worst = std::max(worst, angularDistance(reduced.at(times.back() * j / 24000), original.at(times.back() * j / 24000)));
+    EXPECT_LE(worst, *options.tolerance_rad) << degrees;
+    // The report's, at the corners, is the largest; played at 4800 Hz the corners are missed.
+    EXPECT_NEAR(r.report.max_error_rad, worst, 1e-3 * worst) << degrees;
+  }
+}
+
+TEST(Resample, WithAToleranceSlerpIntervalsThatTurnTooFarAreSplitToo) {
+  // Five slerp keys 70° apart about Z inside one grid interval: the curve turns 280° there.
+  std::vector<double> times;
+  std::vector<Quat> keys;
+  for (int k = 0; k <= 4; ++k) {
+    times.push_back(k * 0.1);
+    keys.push_back(aboutAxis(Vec3(0, 0, 1), k * 70 * kPi / 180));
+  }
+  const Track track = slerpTrack(times, keys);
+  ResampleOptions options;
+  options.tolerance_rad = 1.0 * kPi / 180;
+  const ResampledTrack r = resampleTrack(track, {0.0, 0.4}, options);
+  EXPECT_EQ(r.report.segments_split, 1);
+  for (size_t k = 1; k < r.track.keyCount(); ++k) EXPECT_LT(angularDistance(r.track.rotations[k - 1], r.track.rotations[k]), kMaxSlerpSegmentRad);
+  const RotationCurve reduced(r.track), original(track);
+  for (int j = 0; j <= 400; ++j) EXPECT_LE(angularDistance(reduced.at(j / 1000.0), original.at(j / 1000.0)), *options.tolerance_rad) << j;
+}
+
 TEST(Reduce, ChordsOfHalfTurnsAreNeverKept) {
   KeySequence keys;
   CheckPoints checks;
