@@ -1,19 +1,51 @@
 // The slerp between two keys as a great circle, for testing it against many points of a curve:
 // the reduction's and the tolerance refinement's inner loops. Set up once per pair of keys, a
-// point costs one sincos and a few multiply-adds, and a distance no transcendental at all.
+// point of a short chord costs two short polynomials and a few multiply-adds, and a distance no
+// transcendental at all.
 #pragma once
+
+#include <algorithm>
 
 #include "rotkey/quat.hpp"
 
 namespace rotkey {
+
+namespace chord_polynomials {
+
+// sin(√y)/√y and cos √y by their Taylor polynomials in y = x², for y up to
+// Chord::kPolynomialMaxAngle²: the first terms left out are below 1e-19 of the result (y⁷/15!
+// and y⁷/14! at the top; below y = 0.0025, x of 0.05 or a rotation of 5.7°, two terms fewer
+// leave out y⁵/11! and y⁵/10!).
+inline double sinOverRoot(double y) {
+  if (y <= 0.0025) return 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880))));
+  return 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880 + y * (-1.0 / 39916800 + y * (1.0 / 6227020800.0))))));
+}
+
+inline double cosOfRoot(double y) {
+  if (y <= 0.0025) return 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720 + y * (1.0 / 40320))));
+  return 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720 + y * (1.0 / 40320 + y * (-1.0 / 3628800 + y * (1.0 / 479001600))))));
+}
+
+}  // namespace chord_polynomials
 
 // Slerp from a (at time t0) to b (at t1, sign-matched to a) as a·cos(u x) + p·sin(u x), with p
 // the unit quaternion perpendicular to a in their plane, x the angle between them and u from 0
 // to 1.
 class Chord {
  public:
+  // Up to this 4-D angle, sin and cos by their Taylor polynomials: seven multiply-adds each are
+  // a fifth of a sincos call. The reduction and the refinement test short chords, at many
+  // points each (inline: their loops call at() once a point).
+  static constexpr double kPolynomialMaxAngle = 0.25;
+
   Chord(const Quat& a, const Quat& b, double t0, double t1);
-  Quat at(double t) const;
+  Quat at(double t) const {
+    const double u = (t - t0_) * inverse_span_;
+    const double y = u * u * angle_squared_;  // (u x)²
+    // p · sin(u x) = direction_ · sin(u x) / x.
+    if (!(y <= kPolynomialMaxAngle * kPolynomialMaxAngle)) return farAt(u);
+    return start_ * chord_polynomials::cosOfRoot(y) + direction_ * (u * chord_polynomials::sinOverRoot(y));
+  }
   // The angle between the two rotations (twice the 4-D angle the chord spans): angularDistance.
   double rotationAngle() const;
 
@@ -22,12 +54,21 @@ class Chord {
   Quat direction_;        // p · x
   double angle_squared_;  // x²
   double t0_, inverse_span_;
+
+  Quat farAt(double u) const;  // at() beyond kPolynomialMaxAngle
 };
 
 // |a − b|² with b's sign matched to a: for unit quaternions 4·sin²(θ/4), θ the angle between
 // the rotations. It grows with θ and is exact for small angles (no 1 − cos cancellation), so
 // chords are compared by it and converted to an angle once at the end.
-double chordSquared(const Quat& a, const Quat& b);
+inline double chordSquared(const Quat& a, const Quat& b) {
+  const double dw = a.w - b.w, dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  const double difference = dw * dw + dx * dx + dy * dy + dz * dz;
+  // |a − b|² + |a + b|² = 4: up to 1.9 the difference is the smaller, and nearly always it is.
+  if (difference <= 1.9) return difference;
+  const double sw = a.w + b.w, sx = a.x + b.x, sy = a.y + b.y, sz = a.z + b.z;
+  return std::min(difference, sw * sw + sx * sx + sy * sy + sz * sz);
+}
 double angleFromChordSquared(double chord_squared);
 // angleFromChordSquared squared, without its asin for small angles: an RMS over many points.
 double squaredAngleFromChordSquared(double chord_squared);

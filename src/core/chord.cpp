@@ -8,31 +8,13 @@ namespace rotkey {
 
 namespace {
 
-// Up to this 4-D angle, sin and cos by their Taylor polynomials (sinOverRoot, cosOfRoot):
-// seven multiply-adds each are a fifth of a sincos call. The reduction and the refinement test
-// short chords, at many points each.
-constexpr double kPolynomialMaxAngle = 0.25;
-
 // atan2(difference, sum) for the lengths |a − b| and |a + b| of two unit quaternions: half
-// the angle between them. Up to half of kPolynomialMaxAngle, r = difference/sum is at most
+// the angle between them. Up to half of Chord::kPolynomialMaxAngle, r = difference/sum is at most
 // 0.126 and atan r = r − r³/3 + r⁵/5 − … needs ten terms to leave out less than 1e-18 of it.
 double halfAngle(double difference, double sum) {
   if (!(difference <= sum * 0.1257)) return std::atan2(difference, sum);
   const double r = difference / sum, r2 = r * r;
   return r * (1 - r2 * (1.0 / 3 - r2 * (1.0 / 5 - r2 * (1.0 / 7 - r2 * (1.0 / 9 - r2 * (1.0 / 11 - r2 * (1.0 / 13 - r2 * (1.0 / 15 - r2 * (1.0 / 17 - r2 * (1.0 / 19))))))))));
-}
-
-// sin(√y)/√y and cos √y by their Taylor polynomials in y = x², for y up to kPolynomialMaxAngle²:
-// the first terms left out are below 1e-19 of the result (y⁷/15! and y⁷/14! at the top; below
-// y = 0.0025, x of 0.05 or a rotation of 5.7°, two terms fewer leave out y⁵/11! and y⁵/10!).
-double sinOverRoot(double y) {
-  if (y <= 0.0025) return 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880))));
-  return 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880 + y * (-1.0 / 39916800 + y * (1.0 / 6227020800.0))))));
-}
-
-double cosOfRoot(double y) {
-  if (y <= 0.0025) return 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720 + y * (1.0 / 40320))));
-  return 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720 + y * (1.0 / 40320 + y * (-1.0 / 3628800 + y * (1.0 / 479001600))))));
 }
 
 // Up to this 4-D chord squared c (a rotation of 11.5°), a chord is set up from c by two series
@@ -73,19 +55,9 @@ Chord::Chord(const Quat& a, const Quat& b, double t0, double t1) : start_(a), t0
 
 double Chord::rotationAngle() const { return 2 * std::sqrt(angle_squared_); }
 
-Quat Chord::at(double t) const {
-  const double u = (t - t0_) * inverse_span_;
-  const double y = u * u * angle_squared_;  // (u x)²
-  // p · sin(u x) = direction_ · sin(u x) / x.
-  if (y <= kPolynomialMaxAngle * kPolynomialMaxAngle) return start_ * cosOfRoot(y) + direction_ * (u * sinOverRoot(y));
+Quat Chord::farAt(double u) const {
   const double angle = std::sqrt(angle_squared_);
   return start_ * std::cos(u * angle) + direction_ * (std::sin(u * angle) / angle);
-}
-
-double chordSquared(const Quat& a, const Quat& b) {
-  const double dw = a.w - b.w, dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
-  const double sw = a.w + b.w, sx = a.x + b.x, sy = a.y + b.y, sz = a.z + b.z;
-  return std::min(dw * dw + dx * dx + dy * dy + dz * dz, sw * sw + sx * sx + sy * sy + sz * sz);
 }
 
 double angleFromChordSquared(double chord_squared) { return 4 * std::asin(std::min(1.0, std::sqrt(chord_squared) / 2)); }
