@@ -79,5 +79,7 @@ double chordSquaredFromAngle(double angle);
 // circle with its ends `arc_chord` apart (|a − b| in 4-D), can stray from the arc inside by more
 // than 0.5% (in angle) over its larger end error: if not, the ends are all there is to check.
 bool arcNeedsMiddleCheck(double arc_chord, double tolerance);
+// The arc_chord up to which arcNeedsMiddleCheck says no (below 0: none), for comparing many.
+double longestArcWithoutMiddleCheck(double tolerance);
 
 }  // namespace rotkey

@@ -73,14 +73,18 @@ double chordSquaredFromAngle(double angle) {
   return angle >= kPi ? std::numeric_limits<double>::infinity() : 4 * std::sin(angle / 4) * std::sin(angle / 4);
 }
 
-bool arcNeedsMiddleCheck(double arc_chord, double tolerance) {
+double longestArcWithoutMiddleCheck(double tolerance) {
   // Two constant-speed great-circle motions A and B over time T, with 4-D angles α and β, part
   // by g = |A − B|², and g'' = 2|A' − B'|² − (α² + β²)·g/T² ≥ −(α² + β²)·max g/T²: g rises
   // above its larger end value by at most a factor 1/(1 − (α² + β²)/8). β, the chord's, is at
   // most α plus the errors at the ends (half the tolerance each, in 4-D); α ≤ 1.01·arc_chord
-  // up to arc_chord = 0.3. A factor within 1% is within 0.5% in angle.
-  const double alpha = 1.01 * arc_chord, beta = alpha + tolerance;
-  return !(arc_chord <= 0.3 && (alpha * alpha + beta * beta) / 8 <= 0.01);
+  // up to arc_chord = 0.3. A factor within 1% is within 0.5% in angle: (α² + β²)/8 ≤ 0.01 with
+  // β = α + tolerance, that is 2α² + 2α·tolerance + tolerance² ≤ 0.08.
+  if (!(tolerance * tolerance <= 0.08)) return -1;
+  const double alpha = (std::sqrt(0.16 - tolerance * tolerance) - tolerance) / 2;
+  return std::min(0.3, alpha / 1.01);
 }
+
+bool arcNeedsMiddleCheck(double arc_chord, double tolerance) { return !(arc_chord <= longestArcWithoutMiddleCheck(tolerance)); }
 
 }  // namespace rotkey

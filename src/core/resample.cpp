@@ -184,13 +184,14 @@ void checkTimes(const RotationCurve& curve, double t0, double t1, std::vector<do
 // On a slerp chain the points are the corners (the keys strictly inside) and the middles of the
 // pieces between them, each one great-circle arc: a corner's value is its key, a middle's the
 // normalised sum of its piece's ends (slerp at half the arc, without its trigonometry), and a
-// piece turns at most π times its chord. Checked against a tolerance, a piece gets no middle
-// where arcNeedsMiddleCheck says its ends bound it. Keys that snap to t0 but come after it (or
+// piece turns at most π times its chord. A piece whose chord squared is at most
+// `unchecked_arc_squared` gets no middle: checked against a tolerance, its ends bound it (see
+// arcNeedsMiddleCheck). Keys that snap to t0 but come after it (or
 // to t1, before it) are corners too, without points of their own, like every key that snaps:
 // the pieces start at the last of them (end at the first), and the slivers beyond, shorter
 // than the snap, add to the turn only.
 double checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, const Quat& q0, double t1, SegmentPosition p1, const Quat& q1,
-                   std::optional<double> tolerance, std::vector<double>& times, std::vector<Quat>& values) {
+                   double unchecked_arc_squared, std::vector<double>& times, std::vector<Quat>& values) {
   const std::vector<double>& key_times = curve.track().times;
   if (!isSlerpChain(curve) || key_times.empty()) {
     const size_t first = times.size();
@@ -204,18 +205,25 @@ double checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, co
   // The keys with points, [begin, end): where the snaps of t0 and t1 overlap, none.
   const auto [inside_begin, inside_end] = keyIndicesInside(key_times, t0, p0, t1, p1);
   const size_t begin = std::min(inside_begin, from_t1), end = std::max(begin, std::min(inside_end, from_t1));
-  double chords = 0;
+  // The turn is at most π Σ chord ≤ π √(n Σ chord²) over n pieces and slivers: no root a piece.
+  double chords_squared = 0;
+  int pieces = 0;
   const Quat* previous = &q0;
   double previous_time = t0;
+  const auto squaredChordTo = [&](const Quat& next) {
+    const Quat difference = *previous - next;
+    const double chord_squared = quatDot(difference, difference);
+    chords_squared += chord_squared;
+    ++pieces;
+    return chord_squared;
+  };
   const auto sliver = [&](size_t k) {
-    chords += quatLength(*previous - keys[k]);
+    squaredChordTo(keys[k]);
     previous = &keys[k];
     previous_time = key_times[k];
   };
   const auto piece = [&](double next_time, const Quat& next) {
-    const double chord = quatLength(*previous - next);
-    chords += chord;
-    if (!tolerance || arcNeedsMiddleCheck(chord, *tolerance)) {
+    if (!(squaredChordTo(next) <= unchecked_arc_squared)) {
       times.push_back(0.5 * (previous_time + next_time));
       values.push_back(quatNormalize(*previous + next));
     }
@@ -231,11 +239,11 @@ double checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, co
   if (end < from_t1) {
     piece(key_times[end], keys[end]);
     for (size_t k = end + 1; k < from_t1; ++k) sliver(k);
-    chords += quatLength(*previous - q1);
+    squaredChordTo(q1);
   } else {
     piece(t1, q1);
   }
-  return kPi * chords;
+  return kPi * std::sqrt(pieces * chords_squared);
 }
 
 Quat matchSign(const Quat& previous, const Quat& q) { return quatDot(previous, q) < 0 ? -q : q; }
@@ -423,6 +431,10 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   reportSigns(track, curve, options.method, report);
 
   const bool step = curve.interpolation() == Interpolation::kStep;
+  // checkPoints' pieces with a chord squared up to this get no middle check point: with a
+  // tolerance, their ends bound them.
+  const double unchecked_arc = options.tolerance_rad ? longestArcWithoutMiddleCheck(*options.tolerance_rad) : -1;
+  const double unchecked_arc_squared = unchecked_arc < 0 ? -1 : unchecked_arc * unchecked_arc;
   // The check points of the intervals the tolerance refinement accepted, in order: these
   // intervals are output segments, and the measurement below needs the same points again.
   struct Accepted {
@@ -468,7 +480,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       end_time = t1;
       end_value = curve.atSegment(p1.segment, p1.u);
       const size_t begin = accepted.times.size();
-      const double turn = checkPoints(curve, t0, p0, start, t1, p1, end_value, options.tolerance_rad, accepted.times, accepted.values);
+      const double turn = checkPoints(curve, t0, p0, start, t1, p1, end_value, unchecked_arc_squared, accepted.times, accepted.values);
       *wide = turn >= kMaxSlerpSegmentRad && segmentTurnBounds(curve, p0, p1) >= kMaxSlerpSegmentRad && too_wide(t0, t1);
       if (!*wide) {
         const Chord chord(start, end_value, t0, t1);
@@ -558,7 +570,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     }
     const double t0 = dense.times[k], t1 = dense.times[k + 1];
     const SegmentPosition p0 = curve.locate(t0), p1 = curve.locate(t1);
-    checkPoints(curve, t0, p0, curve.atSegment(p0.segment, p0.u), t1, p1, curve.atSegment(p1.segment, p1.u), options.tolerance_rad, checks.times, checks.values);
+    checkPoints(curve, t0, p0, curve.atSegment(p0.segment, p0.u), t1, p1, curve.atSegment(p1.segment, p1.u), unchecked_arc_squared, checks.times, checks.values);
   }
 
   double sum_squared_error = 0;

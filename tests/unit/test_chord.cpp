@@ -81,6 +81,19 @@ TEST(Chord, AnArcWithoutMiddleCheckStraysInsideNoMoreThanAtItsEnds) {
   EXPECT_TRUE(arcNeedsMiddleCheck(0.01, 0.3));  // a chord this far off has no bound from its ends
 }
 
+TEST(Chord, TheLongestArcWithoutMiddleCheckIsWhereTheBoundReachesOnePercent) {
+  // arcNeedsMiddleCheck by the bound itself: α = 1.01·chord, β = α + tolerance, a factor
+  // 1/(1 − (α² + β²)/8) within 1%, and chords up to 0.3.
+  for (double tolerance = 0; tolerance < 0.3; tolerance += 0.0037) {
+    for (double chord = 0; chord < 0.35; chord += 0.0011) {
+      const double alpha = 1.01 * chord, beta = alpha + tolerance, factor = (alpha * alpha + beta * beta) / 8;
+      if (std::fabs(factor - 0.01) < 1e-12 || std::fabs(chord - 0.3) < 1e-12) continue;
+      EXPECT_EQ(arcNeedsMiddleCheck(chord, tolerance), !(chord <= 0.3 && factor <= 0.01)) << chord << " " << tolerance;
+    }
+  }
+  EXPECT_LT(longestArcWithoutMiddleCheck(0.29), 0);
+}
+
 // Random pairs of constant-speed great-circle motions, A over an arc and B within `tolerance`
 // of it at both ends: where the ends are all there is to check, B is within 0.5% of the larger
 // end error inside too.
