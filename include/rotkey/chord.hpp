@@ -15,15 +15,18 @@ namespace chord_polynomials {
 // sin(√y)/√y and cos √y by their Taylor polynomials in y = x², for y up to
 // Chord::kPolynomialMaxAngle²: the first terms left out are below 1e-19 of the result (y⁷/15!
 // and y⁷/14! at the top; below y = 0.0025, x of 0.05 or a rotation of 5.7°, two terms fewer
-// leave out y⁵/11! and y⁵/10!).
+// leave out y⁵/11! and y⁵/10!). Evaluated in pairs of terms (Estrin's scheme), the chain of
+// dependent operations is half Horner's: a scan's points wait on it.
 inline double sinOverRoot(double y) {
-  if (y <= 0.0025) return 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880))));
-  return 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880 + y * (-1.0 / 39916800 + y * (1.0 / 6227020800.0))))));
+  const double y2 = y * y;
+  if (y <= 0.0025) return (1 - y * (1.0 / 6)) + y2 * ((1.0 / 120 - y * (1.0 / 5040)) + y2 * (1.0 / 362880));
+  return (1 - y * (1.0 / 6)) + y2 * ((1.0 / 120 - y * (1.0 / 5040)) + y2 * ((1.0 / 362880 - y * (1.0 / 39916800)) + y2 * (1.0 / 6227020800.0)));
 }
 
 inline double cosOfRoot(double y) {
-  if (y <= 0.0025) return 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720 + y * (1.0 / 40320))));
-  return 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720 + y * (1.0 / 40320 + y * (-1.0 / 3628800 + y * (1.0 / 479001600))))));
+  const double y2 = y * y;
+  if (y <= 0.0025) return (1 - y * 0.5) + y2 * ((1.0 / 24 - y * (1.0 / 720)) + y2 * (1.0 / 40320));
+  return (1 - y * 0.5) + y2 * ((1.0 / 24 - y * (1.0 / 720)) + y2 * ((1.0 / 40320 - y * (1.0 / 3628800)) + y2 * (1.0 / 479001600)));
 }
 
 }  // namespace chord_polynomials

@@ -24,10 +24,11 @@ constexpr double kSeriesMaxChordSquared = 0.01;
 
 // x / sin x for the 4-D angle x of the chord c: with s = sin(x/2) = √c/2 it is
 // asin s / (s √(1 − s²)) = Σ 4ⁿ (n!)² / (2n + 1)! · s²ⁿ. Up to c = kSeriesMaxChordSquared,
-// s² ≤ 0.0025 and the terms left out are below 2e-19 of the sum.
+// s² ≤ 0.0025 and the terms left out are below 2e-19 of the sum. In pairs of terms, as
+// chord_polynomials.
 double angleOverSineFromChordSquared(double c) {
-  const double w = c / 4;
-  return 1 + w * (2.0 / 3 + w * (8.0 / 15 + w * (16.0 / 35 + w * (128.0 / 315 + w * (256.0 / 693 + w * (1024.0 / 3003))))));
+  const double w = c / 4, w2 = w * w;
+  return (1 + w * (2.0 / 3)) + w2 * ((8.0 / 15 + w * (16.0 / 35)) + w2 * ((128.0 / 315 + w * (256.0 / 693)) + w2 * (1024.0 / 3003)));
 }
 
 }  // namespace
@@ -64,9 +65,10 @@ double angleFromChordSquared(double chord_squared) { return 4 * std::asin(std::m
 
 double squaredAngleFromChordSquared(double c) {
   // (4·asin(√c / 2))² = 8 Σ cⁿ / (n² C(2n, n)): up to c = 0.01 (11.5°) the terms left out are
-  // below 1e-17 of the sum.
+  // below 1e-17 of the sum. In pairs of terms, as chord_polynomials.
   if (c > 0.01) return angleFromChordSquared(c) * angleFromChordSquared(c);
-  return c * (4 + c * (1.0 / 3 + c * (2.0 / 45 + c * (1.0 / 140 + c * (2.0 / 1575 + c * (1.0 / 4158 + c * (1.0 / 21021)))))));
+  const double c2 = c * c;
+  return c * ((4 + c * (1.0 / 3)) + c2 * ((2.0 / 45 + c * (1.0 / 140)) + c2 * ((2.0 / 1575 + c * (1.0 / 4158)) + c2 * (1.0 / 21021))));
 }
 
 double chordSquaredFromAngle(double angle) {
