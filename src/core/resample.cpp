@@ -454,8 +454,10 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     accepted.values.reserve(expected);
   }
   KeySequence dense;
-  dense.times.reserve(grid.size());
-  dense.values.reserve(grid.size());
+  // A grid key each, and room for the keys of split intervals: growing would copy them all.
+  const size_t dense_capacity = grid.size() + grid.size() / 16;
+  dense.times.reserve(dense_capacity);
+  dense.values.reserve(dense_capacity);
   dense.times.push_back(grid[0]);
   dense.values.push_back(sampleGrid(curve, grid[0]));
   if (step) {
@@ -556,6 +558,12 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     checks.times = std::move(accepted.times);
     checks.values = std::move(accepted.values);
   }
+  if (measuring && !all_accepted) {
+    // Where a split interval was refined, most points are still the accepted ones.
+    checks.begin.reserve(dense.times.size());
+    checks.times.reserve(accepted.times.size());
+    checks.values.reserve(accepted.values.size());
+  }
   size_t next_accepted = 0;
   for (size_t k = 0; measuring && !all_accepted && k < dense.times.size(); ++k) {
     checks.begin.push_back(checks.times.size());
@@ -599,6 +607,8 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       measured = true;
     }
     keys = KeySequence{};
+    keys.times.reserve(kept.size());
+    keys.values.reserve(kept.size());
     for (size_t k : kept) {
       keys.times.push_back(dense.times[k]);
       keys.values.push_back(dense.values[k]);
