@@ -9,8 +9,9 @@ namespace rotkey {
 namespace {
 
 // atan2(difference, sum) for the lengths |a − b| and |a + b| of two unit quaternions: half
-// the angle between them. Up to half of Chord::kPolynomialMaxAngle, r = difference/sum is at most
-// 0.126 and atan r = r − r³/3 + r⁵/5 − … needs ten terms to leave out less than 1e-18 of it.
+// the angle between them. Up to half of Chord::kPolynomialMaxAngle, r = difference/sum is at
+// most 0.126 and atan r = r − r³/3 + r⁵/5 − … needs ten terms to leave out less than 1e-18 of
+// it.
 double halfAngle(double difference, double sum) {
   if (!(difference <= sum * 0.1257)) return std::atan2(difference, sum);
   const double r = difference / sum, r2 = r * r;

@@ -186,10 +186,10 @@ void checkTimes(const RotationCurve& curve, double t0, double t1, std::vector<do
 // normalised sum of its piece's ends (slerp at half the arc, without its trigonometry), and a
 // piece turns at most π times its chord. A piece whose chord squared is at most
 // `unchecked_arc_squared` gets no middle: checked against a tolerance, its ends bound it (see
-// arcNeedsMiddleCheck). Keys that snap to t0 but come after it (or
-// to t1, before it) are corners too, without points of their own, like every key that snaps:
-// the pieces start at the last of them (end at the first), and the slivers beyond, shorter
-// than the snap, add to the turn only.
+// arcNeedsMiddleCheck). Keys that snap to t0 but come after it (or to t1, before it) are
+// corners too, without points of their own, like every key that snaps: the pieces start at
+// the last of them (end at the first), and the slivers beyond, shorter than the snap, add to
+// the turn only.
 double checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, const Quat& q0, double t1, SegmentPosition p1, const Quat& q1,
                    double unchecked_arc_squared, std::vector<double>& times, std::vector<Quat>& values) {
   const std::vector<double>& key_times = curve.track().times;
