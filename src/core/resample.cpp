@@ -170,8 +170,9 @@ void checkTimes(const RotationCurve& curve, double t0, double t1, std::vector<do
   }
   const double arc = arcLength(curve, t0, t1);
   const int count = std::min(kMaxChecksPerInterval, std::max(kMinChecksPerInterval, static_cast<int>(std::ceil(arc / kMaxCheckSpacingRad))));
+  // No reserve: `times` collects many intervals' points, and growing by the exact need each
+  // time would copy them all each time.
   const auto from = static_cast<std::ptrdiff_t>(times.size());
-  times.reserve(times.size() + count + static_cast<size_t>(last - first));
   for (int j = 1; j <= count; ++j) times.push_back(t0 + (t1 - t0) * j / (count + 1));
   times.insert(times.end(), first, last);
   std::sort(times.begin() + from, times.end());
