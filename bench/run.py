@@ -99,6 +99,9 @@ def cases(rotkey, work, size):
     yield "rotkey slerp", [rotkey, "resample", source, "-o", out("rotkey-slerp"), "--fps", "60", "--method", "slerp"], out("rotkey-slerp")
     yield "rotkey bezier", [rotkey, "resample", source, "-o", out("rotkey-bezier"), "--fps", "60", "--method", "bezier"], None
     yield "rotkey tolerance 0.1", [rotkey, "resample", source, "-o", out("rotkey-tol"), "--fps", "60", "--tolerance", "0.1"], None
+    # Bézier is not a chain of arcs: its refinement checks several points an interval.
+    yield "rotkey bezier tolerance 0.1", [rotkey, "resample", source, "-o", out("rotkey-bezier-tol"), "--fps", "60", "--method", "bezier",
+                                          "--tolerance", "0.1"], None
     # At 60 fps every sample of the 120 Hz input is a key; at 50 fps most fall between keys,
     # where slerp and Bézier have to be evaluated.
     yield "rotkey slerp --fps 50", [rotkey, "resample", source, "-o", out("rotkey-slerp-50"), "--fps", "50", "--method", "slerp"], out("rotkey-slerp-50")
