@@ -62,9 +62,10 @@ struct ResampledTrack {
 // curve's values at the grid, sign-continuous, with midpoints inserted where the curve turns
 // by kMaxSlerpSegmentRad or more between neighbours, then (with a tolerance) keys inserted
 // until LINEAR playback is within it at every check point and reduced (reduce.hpp). The report
-// measures the output against the intended curve at every output key and at the midpoint and
-// quarter points of every output segment. Translation, scale and weights are sampled with
-// their own interpolation and written linear (step stays step).
+// measures the output against the intended curve at every dense key and check point: for a
+// chain of arcs its corners and the middles of its pieces, for other curves seven or more
+// evenly spaced points an interval and the input keys. Translation, scale and weights are
+// sampled with their own interpolation and written linear (step stays step).
 ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid, const ResampleOptions& options);
 // The same for a track done with once resampled: its rotations become the curve's keys, made
 // sign-continuous where they are instead of in a copy. `track` keeps its other members and

@@ -98,10 +98,25 @@ std::pair<std::vector<double>::const_iterator, std::vector<double>::const_iterat
   return {keys.begin() + static_cast<std::ptrdiff_t>(begin), keys.begin() + static_cast<std::ptrdiff_t>(end)};
 }
 
-double arcLength(const RotationCurve& curve, double t0, double t1) {
+// The curve at t0 + (t1 − t0)·j/kArcSamples for j = 1 .. kArcSamples, into `samples`, and the
+// length of the path through q0 (the curve at t0) and them: arcLength of a curve that is not a
+// chain of arcs.
+double sampledArcLength(const RotationCurve& curve, double t0, const Quat& q0, double t1, Quat (&samples)[kArcSamples]) {
   double arc = 0;
-  Quat previous = curve.at(t0);
+  const Quat* previous = &q0;
+  for (int j = 1; j <= kArcSamples; ++j) {
+    samples[j - 1] = curve.at(t0 + (t1 - t0) * j / kArcSamples);
+    arc += angularDistance(*previous, samples[j - 1]);
+    previous = &samples[j - 1];
+  }
+  return arc;
+}
+
+double arcLength(const RotationCurve& curve, double t0, double t1) {
+  const Quat start = curve.at(t0);
   if (piecewiseGeodesic(curve)) {
+    double arc = 0;
+    Quat previous = start;
     const auto [first, last] = keysInside(curve, t0, t1);
     for (auto it = first; it != last; ++it) {
       const Quat q = curve.at(*it);
@@ -110,12 +125,8 @@ double arcLength(const RotationCurve& curve, double t0, double t1) {
     }
     return arc + angularDistance(previous, curve.at(t1));
   }
-  for (int j = 1; j <= kArcSamples; ++j) {
-    const Quat q = curve.at(t0 + (t1 - t0) * j / kArcSamples);
-    arc += angularDistance(previous, q);
-    previous = q;
-  }
-  return arc;
+  Quat samples[kArcSamples];
+  return sampledArcLength(curve, t0, start, t1, samples);
 }
 
 // The sum of the turn bounds of the segments from `first` to `last` (the positions of t0 and t1),
@@ -149,38 +160,51 @@ bool turnsTooFar(const RotationCurve& curve, double t0, double t1) {
   return arcLength(curve, t0, t1) >= kMaxSlerpSegmentRad;
 }
 
-// The check points strictly inside (t0, t1), sorted, appended to `times`. A chain of arcs is
-// checked at its corners and the middle of every piece (two constant-speed great-circle motions
-// part by an amount that is, to second order, linear in time on each piece, so the largest
-// error is at a piece end). Other curves are checked at kMinChecksPerInterval points or more
-// (no more than kMaxCheckSpacingRad of turn apart) plus every input key. Step curves are not
-// checked at their own keys: there they jump, and a grid time one rounding step away is no
-// error.
-void checkTimes(const RotationCurve& curve, double t0, double t1, std::vector<double>& times) {
+// The check points strictly inside (t0, t1) of a curve that is not a slerp chain, sorted, with
+// the curve's values there, appended to `times` and `values`; q0 is the curve at t0. A chain of
+// arcs is checked at its corners and the middle of every piece (two constant-speed
+// great-circle motions part by an amount that is, to second order, linear in time on each
+// piece, so the largest error is at a piece end). Other curves are checked at
+// kMinChecksPerInterval points or more (no more than kMaxCheckSpacingRad of turn apart) plus
+// every input key. Step curves are not checked at their own keys: there they jump, and a grid
+// time one rounding step away is no error.
+void curveCheckPoints(const RotationCurve& curve, double t0, const Quat& q0, double t1, std::vector<double>& times, std::vector<Quat>& values) {
   const auto [first, last] = keysInside(curve, t0, t1);
+  const auto add = [&](double t, const Quat& q) {
+    times.push_back(t);
+    values.push_back(q);
+  };
   if (piecewiseGeodesic(curve)) {
     double previous = t0;
     for (auto it = first; it != last; ++it) {
-      times.push_back(0.5 * (previous + *it));
-      if (curve.interpolation() != Interpolation::kStep) times.push_back(*it);
+      const double middle = 0.5 * (previous + *it);
+      add(middle, curve.at(middle));
+      if (curve.interpolation() != Interpolation::kStep) add(*it, curve.at(*it));
       previous = *it;
     }
-    times.push_back(0.5 * (previous + t1));
+    const double middle = 0.5 * (previous + t1);
+    add(middle, curve.at(middle));
     return;
   }
-  const double arc = arcLength(curve, t0, t1);
+  Quat samples[kArcSamples];
+  const double arc = sampledArcLength(curve, t0, q0, t1, samples);
   const int count = std::min(kMaxChecksPerInterval, std::max(kMinChecksPerInterval, static_cast<int>(std::ceil(arc / kMaxCheckSpacingRad))));
-  // No reserve: `times` collects many intervals' points, and growing by the exact need each
-  // time would copy them all each time.
-  const auto from = static_cast<std::ptrdiff_t>(times.size());
-  for (int j = 1; j <= count; ++j) times.push_back(t0 + (t1 - t0) * j / (count + 1));
-  times.insert(times.end(), first, last);
-  std::sort(times.begin() + from, times.end());
+  // Evenly spaced points merged with the input keys inside. At kArcSamples − 1 points, the even
+  // ones are the arc's samples (the same times, by the same expression): most intervals of
+  // smooth motion, and half the curve's evaluations.
+  auto key = first;
+  for (int j = 1; j <= count; ++j) {
+    const double t = t0 + (t1 - t0) * j / (count + 1);
+    for (; key != last && *key < t; ++key) add(*key, curve.at(*key));
+    add(t, count + 1 == kArcSamples ? samples[j - 1] : curve.at(t));
+  }
+  for (; key != last; ++key) add(*key, curve.at(*key));
 }
 
-// checkTimes with the curve's values there, appended to `times` and `values`; p0, q0 and p1,
-// q1 are the positions (locate()) and values of the curve at t0 and t1. Returns an upper bound
-// of the angle the curve turns within (t0, t1) where the points give one for free, or +inf.
+// The check points strictly inside (t0, t1) with the curve's values there, appended to `times`
+// and `values` (curveCheckPoints, or as below for slerp chains); p0, q0 and p1, q1 are the
+// positions (locate()) and values of the curve at t0 and t1. Returns an upper bound of the
+// angle the curve turns within (t0, t1) where the points give one for free, or +inf.
 //
 // On a slerp chain the points are the corners (the keys strictly inside) and the middles of the
 // pieces between them, each one great-circle arc: a corner's value is its key, a middle's the
@@ -195,9 +219,7 @@ double checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, co
                    double unchecked_arc_squared, std::vector<double>& times, std::vector<Quat>& values) {
   const std::vector<double>& key_times = curve.track().times;
   if (!isSlerpChain(curve) || key_times.empty()) {
-    const size_t first = times.size();
-    checkTimes(curve, t0, t1, times);
-    for (size_t c = first; c < times.size(); ++c) values.push_back(curve.at(times[c]));
+    curveCheckPoints(curve, t0, q0, t1, times, values);
     return std::numeric_limits<double>::infinity();
   }
   const std::vector<Quat>& keys = curve.keys();

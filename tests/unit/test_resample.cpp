@@ -233,6 +233,33 @@ TEST(Resample, WithAToleranceSlerpIntervalsThatTurnTooFarAreSplitToo) {
   for (int j = 0; j <= 400; ++j) EXPECT_LE(angularDistance(reduced.at(j / 1000.0), original.at(j / 1000.0)), *options.tolerance_rad) << j;
 }
 
+TEST(Resample, TheMeasuredErrorOfASmoothCurveIsItsLargestBetweenGridKeys) {
+  // Bézier through slerp keys at 30 Hz, sampled at 24 fps (between keys): slow motion, whose
+  // grid intervals turn under 2° and get seven evenly spaced check points (the arc length's own
+  // samples), and fast motion, which gets more. The report's largest error, at the check
+  // points, is the largest error of slerp between the grid keys played at 60x the grid rate.
+  for (const double speed : {0.05, 0.2, 3.0}) {
+    std::vector<double> times;
+    std::vector<Quat> keys;
+    for (int k = 0; k <= 60; ++k) {
+      times.push_back(k / 30.0);
+      keys.push_back(quatMultiply(aboutAxis(Vec3(0, 1, 0), speed * std::sin(k * 0.3)), aboutAxis(Vec3(1, 0, 0), speed * 0.5 * k / 30.0)));
+    }
+    const Track track = slerpTrack(times, keys);
+    ResampleOptions options;
+    options.method = Method::kBezier;
+    const ResampledTrack r = resampleTrack(track, uniformGrid(0, 2, 24), options);
+    Track intended = track;
+    intended.interpolation = Interpolation::kBezier;
+    const RotationCurve played(r.track), original(intended);
+    double worst = 0;
+    for (int j = 0; j <= 48 * 60; ++j) worst = std::max(worst, angularDistance(played.at(j / 1440.0), original.at(j / 1440.0)));
+    ASSERT_GT(worst, 0.0) << speed;
+    EXPECT_LE(r.report.max_error_rad, worst * (1 + 1e-9)) << speed;
+    EXPECT_GE(r.report.max_error_rad, worst * 0.98) << speed;
+  }
+}
+
 TEST(Reduce, ChordsOfHalfTurnsAreNeverKept) {
   KeySequence keys;
   CheckPoints checks;
