@@ -225,9 +225,14 @@ double checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, co
   const std::vector<Quat>& keys = curve.keys();
   const size_t after_t0 = key_times[p0.segment] > t0 ? p0.segment : p0.segment + 1;  // the first key after t0
   const size_t from_t1 = key_times[p1.segment] >= t1 ? p1.segment : p1.segment + 1;  // the first key at t1 or later
-  // The keys with points, [begin, end): where the snaps of t0 and t1 overlap, none.
-  const auto [inside_begin, inside_end] = keyIndicesInside(key_times, t0, p0, t1, p1);
-  const size_t begin = std::min(inside_begin, from_t1), end = std::max(begin, std::min(inside_end, from_t1));
+  // The keys with points, [begin, end): where the snaps of t0 and t1 overlap, none. Mostly no
+  // key snaps to either end from inside, and all of them have points.
+  size_t begin = after_t0, end = from_t1;
+  if (after_t0 < from_t1 && !(key_times[after_t0] > t0 + keySnapSeconds(t0) && key_times[from_t1 - 1] < t1 - keySnapSeconds(t1))) {
+    const auto [inside_begin, inside_end] = keyIndicesInside(key_times, t0, p0, t1, p1);
+    begin = std::min(inside_begin, from_t1);
+    end = std::max(begin, std::min(inside_end, from_t1));
+  }
   // The turn is at most π Σ chord ≤ π √(n Σ chord²) over n pieces and slivers: no root a piece.
   double chords_squared = 0;
   int pieces = 0;
