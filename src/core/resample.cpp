@@ -162,9 +162,9 @@ bool turnsTooFar(const RotationCurve& curve, double t0, double t1) {
 
 // The check points strictly inside (t0, t1) of a curve that is not a slerp chain, sorted, with
 // the curve's values there, appended to `times` and `values`; q0 is the curve at t0. A chain of
-// arcs is checked at its corners and the middle of every piece (two constant-speed
-// great-circle motions part by an amount that is, to second order, linear in time on each
-// piece, so the largest error is at a piece end). Other curves are checked at
+// arcs (linear matrix keys, steps) is checked at its corners and the middle of every piece (two
+// constant-speed great-circle motions part by an amount that is, to second order, linear in
+// time on each piece, so the largest error is at a piece end). Other curves are checked at
 // kMinChecksPerInterval points or more (no more than kMaxCheckSpacingRad of turn apart) plus
 // every input key. Step curves are not checked at their own keys: there they jump, and a grid
 // time one rounding step away is no error.
