@@ -42,6 +42,8 @@ struct Reduction {
   double max_error_rad = 0;
   double sum_squared_error = 0;
 };
-Reduction reduceKeys(const KeySequence& keys, const CheckPoints& checks, double tolerance_rad);
+// Without `measure`, the errors are only what the search looked at: no sum, and a largest
+// angle that leaves out chords the path-length bound passed (all within the tolerance).
+Reduction reduceKeys(const KeySequence& keys, const CheckPoints& checks, double tolerance_rad, bool measure = true);
 
 }  // namespace rotkey

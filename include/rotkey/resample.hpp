@@ -31,7 +31,9 @@ enum class Method { kOwn, kStep, kSlerp, kNlerp, kBezier, kSquad, kSource };
 struct ResampleOptions {
   Method method = Method::kOwn;
   std::optional<double> tolerance_rad;  // reduce keys within this error (and refine to reach it)
-  bool measure = true;                  // fill the report's errors (costs as much as the resampling)
+  // Fill the report's errors (costs as much as the resampling). Without it they stay 0, and a
+  // tolerance is still checked for its warning.
+  bool measure = true;
   // Output times will be stored as float32 (glTF): keys added by splitting get float32 times,
   // so that each value is the curve's at the time a player will show it. The grid must come
   // rounded already (roundToFloat32).

@@ -15,14 +15,15 @@ namespace {
 // the scan went: it stops after the first interval whose worst point passes `stop`.
 struct ChordScan {
   double worst = 0;        // the largest chordSquared
-  double sum_squared = 0;  // of the angles
+  double sum_squared = 0;  // of the angles, if summed
 };
 
+template <bool kSum>
 ChordScan scanChord(const KeySequence& keys, const CheckPoints& checks, const Chord& chord, size_t i, size_t j, double stop) {
   ChordScan scan;
   const auto add = [&scan](double chord_squared) {
     scan.worst = std::max(scan.worst, chord_squared);
-    scan.sum_squared += squaredAngleFromChordSquared(chord_squared);
+    if constexpr (kSum) scan.sum_squared += squaredAngleFromChordSquared(chord_squared);
   };
   for (size_t k = i; k < j; ++k) {
     if (k > i) add(chordSquared(chord.at(keys.times[k]), keys.values[k]));
@@ -34,8 +35,8 @@ ChordScan scanChord(const KeySequence& keys, const CheckPoints& checks, const Ch
 
 class Reducer {
  public:
-  Reducer(const KeySequence& keys, const CheckPoints& checks, double tolerance)
-      : keys_(keys), checks_(checks), limit_(chordSquaredFromAngle(tolerance)), path_(keys.times.size()) {
+  Reducer(const KeySequence& keys, const CheckPoints& checks, double tolerance, bool measure)
+      : keys_(keys), checks_(checks), limit_(chordSquaredFromAngle(tolerance)), measure_(measure), path_(keys.times.size()) {
     // The length of the path through every key and check point in order, as chords (the
     // sign-matched distance in 4-D, a metric on rotations), from key 0 to each key.
     for (size_t k = 0; k + 1 < keys.times.size(); ++k) {
@@ -62,9 +63,12 @@ class Reducer {
       const size_t j = farthestReach(at, length);
       out.kept.push_back(j);
       // The search's last full look was usually at this chord; where it was not (one interval,
-      // or a chord the quick bound passed), it is looked at now.
+      // or a chord the quick bound passed), it is looked at now. Not measuring, a chord the
+      // quick bound passes needs no look: its bound is within the tolerance (holds, whose
+      // chords are long, are most of the looks).
       if (!(last_pass_.i == at && last_pass_.j == j)) {
-        last_pass_ = {at, j, scanChord(keys_, checks_, chordFrom(at, j), at, j, std::numeric_limits<double>::infinity())};
+        if (!measure_ && quickPasses(at, j)) continue;
+        last_pass_ = {at, j, scan(chordFrom(at, j), at, j, std::numeric_limits<double>::infinity())};
       }
       worst = std::max(worst, last_pass_.scan.worst);
       out.sum_squared_error += last_pass_.scan.sum_squared;
@@ -116,6 +120,7 @@ class Reducer {
   const KeySequence& keys_;
   const CheckPoints& checks_;
   double limit_;              // the tolerance as a chordSquared
+  bool measure_;              // sum the errors of the kept chords and look at every one
   std::vector<double> path_;  // path_[k]: the path's length from key 0 to key k
   double quick_limit_ = -1;   // the tolerance as a chord, a hair less; below 0: none
   struct {
@@ -124,20 +129,26 @@ class Reducer {
   } last_pass_;  // the last chord within() looked at in full and passed
 
   Chord chordFrom(size_t i, size_t j) const { return Chord(keys_.values[i], keys_.values[j], keys_.times[i], keys_.times[j]); }
+  ChordScan scan(const Chord& chord, size_t i, size_t j, double stop) const {
+    return measure_ ? scanChord<true>(keys_, checks_, chord, i, j, stop) : scanChord<false>(keys_, checks_, chord, i, j, stop);
+  }
 
-  // Whether the chord from key i to key j is within tolerance at every point between them.
   // A point p at path length s from key i and S − s from key j is, by the triangle
   // inequality, within min(s, S − s) ≤ S/2 of an end key, which is within |q_i q_j| of the
   // chord's point at p's time: holds and slow turns pass without a look at their points,
   // which would make the search quadratic in the length of a hold.
+  bool quickPasses(size_t i, size_t j) const {
+    return (path_[j] - path_[i]) / 2 + std::sqrt(chordSquared(keys_.values[i], keys_.values[j])) <= quick_limit_;
+  }
+
+  // Whether the chord from key i to key j is within tolerance at every point between them.
   bool within(size_t i, size_t j) {
-    const double bound = (path_[j] - path_[i]) / 2 + std::sqrt(chordSquared(keys_.values[i], keys_.values[j]));
-    if (bound <= quick_limit_) return true;
+    if (quickPasses(i, j)) return true;
     const Chord chord = chordFrom(i, j);
     if (chord.rotationAngle() > kMaxSlerpSegmentRad) return false;
-    const ChordScan scan = scanChord(keys_, checks_, chord, i, j, limit_);
-    if (scan.worst > limit_) return false;
-    last_pass_ = {i, j, scan};
+    const ChordScan looked = scan(chord, i, j, limit_);
+    if (looked.worst > limit_) return false;
+    last_pass_ = {i, j, looked};
     return true;
   }
 };
@@ -148,11 +159,11 @@ double chordError(const KeySequence& keys, const CheckPoints& checks, size_t i, 
   const Chord chord(keys.values[i], keys.values[j], keys.times[i], keys.times[j]);
   // A chord of nearly 180° is one whose direction players may disagree about: never keep one.
   if (chord.rotationAngle() > kMaxSlerpSegmentRad) return std::numeric_limits<double>::infinity();
-  return angleFromChordSquared(scanChord(keys, checks, chord, i, j, chordSquaredFromAngle(stop_above)).worst);
+  return angleFromChordSquared(scanChord<false>(keys, checks, chord, i, j, chordSquaredFromAngle(stop_above)).worst);
 }
 
-Reduction reduceKeys(const KeySequence& keys, const CheckPoints& checks, double tolerance_rad) {
-  return Reducer(keys, checks, tolerance_rad).reduce();
+Reduction reduceKeys(const KeySequence& keys, const CheckPoints& checks, double tolerance_rad, bool measure) {
+  return Reducer(keys, checks, tolerance_rad, measure).reduce();
 }
 
 }  // namespace rotkey

@@ -625,10 +625,10 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
         }
       }
     } else {
-      Reduction reduction = reduceKeys(dense, checks, *options.tolerance_rad * kToleranceMargin);
+      Reduction reduction = reduceKeys(dense, checks, *options.tolerance_rad * kToleranceMargin, options.measure);
       kept = std::move(reduction.kept);
-      // The reduction measured what slerp through its keys shows at every point: the points
-      // it keeps are on the curve.
+      // The reduction measured what slerp through its keys shows at every point (not
+      // measuring: enough of them to warn below): the points it keeps are on the curve.
       report.max_error_rad = reduction.max_error_rad;
       sum_squared_error = reduction.sum_squared_error;
       points_measured = dense.times.size() + checks.times.size();
@@ -668,6 +668,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     report.warnings.push_back("the tolerance is not met: the error reaches " + formatNumberShort(report.max_error_rad * 180 / kPi) + " deg");
   }
   report.rms_error_rad = points_measured ? std::sqrt(sum_squared_error / points_measured) : 0;
+  if (!options.measure) report.max_error_rad = report.rms_error_rad = 0;  // only the warning asked
   report.keys_out = result.keyCount();
   out.track = std::move(result);
   return out;

@@ -260,6 +260,38 @@ TEST(Resample, TheMeasuredErrorOfASmoothCurveIsItsLargestBetweenGridKeys) {
   }
 }
 
+TEST(Resample, NotMeasuredAToleranceKeepsTheSameKeysAndStillWarnsWhereItIsNotMet) {
+  // A hold (chords the path-length bound passes, which an unmeasured reduction does not look
+  // at), then motion, then a turn in two axes within 15 µs, which intervals of 10 µs cannot
+  // follow under 0.1°.
+  Track euler;
+  euler.format = {Representation::kEuler, {{{0, 1, 2}}, EulerFrame::kIntrinsic}};
+  euler.interpolation = Interpolation::kLinear;
+  for (int k = 0; k <= 120; ++k) {
+    const double t = k / 30.0;
+    const double x = k < 40 ? 0 : 0.6 * std::sin((k - 40) * 0.2), y = k <= 100 ? 0.2 * x : 0.2 * x + 0.9;
+    euler.times.push_back(k <= 100 ? t : t - 1.0 / 30 + 1.5e-5);  // keys 100 and 101 15 µs apart
+    const double p[3] = {x + (k > 100 ? 2.9 : 0), y, 0};
+    euler.parameters.insert(euler.parameters.end(), p, p + 3);
+    euler.rotations.push_back(quatFromParameters(euler.format, p));
+  }
+  ResampleOptions measured;
+  measured.tolerance_rad = 0.1 * kPi / 180;
+  ResampleOptions unmeasured = measured;
+  unmeasured.measure = false;
+  const std::vector<double> grid = uniformGrid(0, euler.times.back(), 30);
+  const ResampledTrack a = resampleTrack(euler, grid, measured), b = resampleTrack(euler, grid, unmeasured);
+  EXPECT_EQ(a.track.times, b.track.times);
+  EXPECT_EQ(a.track.rotations, b.track.rotations);
+  EXPECT_GT(a.report.max_error_rad, *measured.tolerance_rad);
+  EXPECT_GT(a.report.rms_error_rad, 0.0);
+  EXPECT_EQ(b.report.max_error_rad, 0.0);
+  EXPECT_EQ(b.report.rms_error_rad, 0.0);
+  ASSERT_EQ(a.report.warnings.size(), 1u);
+  EXPECT_EQ(b.report.warnings, a.report.warnings);
+  EXPECT_NE(a.report.warnings[0].find("the tolerance is not met"), std::string::npos);
+}
+
 TEST(Reduce, ChordsOfHalfTurnsAreNeverKept) {
   KeySequence keys;
   CheckPoints checks;
