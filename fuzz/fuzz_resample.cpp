@@ -1,7 +1,7 @@
 // libFuzzer target: resampling what the JSON keyframe reader accepts, the core math under hostile
 // numbers (huge and tiny times, half turns, near-zero rotations). The input's last byte picks the
-// method, rate and tolerance, so one corpus covers them all; grids are capped small to keep each
-// run fast (the CLI refuses grids above kMaxGridTimes).
+// method, rate, tolerance and whether the errors are measured, so one corpus covers them all;
+// grids are capped small to keep each run fast (the CLI refuses grids above kMaxGridTimes).
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -22,6 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.method = kMethods[choice % 7];
   if (choice & 0x10) options.tolerance_rad = 0.01;
   options.float32_times = (choice & 0x20) != 0;
+  options.measure = (choice & 0x80) == 0;  // unmeasured, a tolerance's reduction skips some looks
   const double fps = (choice & 0x40) ? 30.0 : 7.0;
   for (const rotkey::Track& track : clip.value().tracks) {
     if (rotkey::uniformGridSize(track.times.front(), track.times.back(), fps) > 4096) continue;
