@@ -312,3 +312,25 @@ def test_a_fast_turn_late_in_a_clip_meets_the_tolerance(tmp_path):
     reference = Slerp(times, Rotation.from_quat(quats))
     worst = max(rotation_angle(sample(played, t), reference(t).as_quat()) for t in np.linspace(times[0], times[-1], 2001))
     assert np.degrees(worst) <= 0.1 + 1e-4  # float32 storage of the keys
+
+
+def test_a_report_changes_nothing_written_and_an_unmet_tolerance_is_warned_about_without_one(tmp_path):
+    # Without --report the reduction skips what only the report needs; the keys are the same,
+    # and so is the warning where the tolerance cannot be met: a turn in two axes within 15 µs,
+    # shorter than the refinement splits.
+    fox = os.path.join(DATA, "bevy/Fox.glb")
+    euler = {"target": "J", "rotation": "euler", "order": "XYZ", "unit": "deg", "interpolation": "linear",
+             "times": [0, 1, 1 + 1.5e-5, 2], "values": [[0, 0, 0], [10, 5, 0], [170, 60, 0], [175, 62, 0]]}
+    clip = write_json(tmp_path / "turn.json", {"version": 1, "tracks": [euler]})
+    for source, options in ((fox, ["--fps", "30", "--tolerance", "0.1"]), (fox, ["--fps", "24", "--method", "bezier", "--tolerance", "0.5"]),
+                            (clip, ["--fps", "30", "--tolerance", "0.1"])):
+        plain, reported = tmp_path / "plain.glb", tmp_path / "reported.glb"
+        code, _, err = run("resample", source, "-o", plain, *options)
+        assert code == 0, err
+        code, _, err_reported = run("resample", source, "-o", reported, *options, "--report", tmp_path / "report.json")
+        assert code == 0, err_reported
+        assert plain.read_bytes() == reported.read_bytes()
+        assert err == err_reported
+        assert_no_new_errors(validate(plain)[str(plain)])
+    assert "the tolerance is not met" in err
+    assert json.load(open(tmp_path / "report.json"))["channels"][0]["max_error_deg"] > 0.1
