@@ -74,6 +74,7 @@ add_library(rotkey_io STATIC
   src/io/gltf_uri.cpp
   src/io/gltf_buffer_sources.cpp
   src/io/gltf_accessor.cpp
+  src/io/gltf_property_types.cpp
   src/io/gltf_references.cpp
   src/io/gltf_read.cpp
   src/io/gltf_keys.cpp

@@ -12,6 +12,7 @@ add_executable(rotkey_unit_tests
   unit/test_chord.cpp
   unit/test_playback.cpp
   unit/test_json.cpp
+  unit/test_gltf_member_types.cpp
   unit/test_resample.cpp
 )
 target_link_libraries(rotkey_unit_tests PRIVATE rotkey_io GTest::gtest_main)

@@ -88,6 +88,11 @@ Result<AccessorValues> readAccessor(const nlohmann::ordered_json& document, cons
 // which accessor: rotkey's message names it.
 Status checkAccessorKinds(const nlohmann::ordered_json& document);
 
+// Checks the type of every member rotkey reads or writes back (names, paths, interpolations,
+// offsets, flags) against the glTF schema, so a member tinygltf skipped cannot throw later,
+// and the members the schema requires where tinygltf would refuse without naming the object.
+Status checkPropertyTypes(const nlohmann::ordered_json& document);
+
 // "FLOAT", "SHORT", ... for messages.
 const char* componentTypeName(int component_type);
 

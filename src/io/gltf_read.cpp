@@ -100,6 +100,19 @@ std::string firstLine(const std::string& text) {
   return line;
 }
 
+// tinygltf's first complaint, but for a channel without a node (KHR_animation_pointer's): it
+// notes that in two lines, drops the channel from its model (which rotkey does not read
+// animations from) and reads on, so what stopped it comes later.
+std::string firstComplaint(const std::string& text) {
+  static const std::string kNodeless =
+      "'node' property is missing.\n`node` field is missing in animation.channels.target\n";
+  std::string rest = text;
+  for (size_t at = rest.find(kNodeless); at != std::string::npos; at = rest.find(kNodeless)) {
+    rest.erase(at, kNodeless.size());
+  }
+  return firstLine(rest.empty() ? text : rest);
+}
+
 std::string at(const std::string& base, const char* key, size_t index) {
   return base + "." + key + "[" + std::to_string(index) + "]";
 }
@@ -391,6 +404,7 @@ Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options) {
   Status sources = checkBufferSources(asset->document, asset->folder, options.allow_outside_paths, options.max_buffer_bytes);
   if (!sources.ok()) return sources;
   if (Status accessors = checkAccessorKinds(asset->document); !accessors.ok()) return accessors;
+  if (Status types = checkPropertyTypes(asset->document); !types.ok()) return types;
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(keepImageUndecoded, nullptr);
@@ -428,7 +442,7 @@ Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options) {
   } else {
     loaded = loader.LoadASCIIFromString(&model, &err, &warn, json_text.data(), static_cast<unsigned int>(json_text.size()), asset->folder);
   }
-  if (!loaded) return invalidInput("", "glTF: " + firstLine(err.empty() ? warn : err));
+  if (!loaded) return invalidInput("", "glTF: " + firstComplaint(err.empty() ? warn : err));
 
   const json& buffers = asset->document.value("buffers", json::array());
   if (buffers.is_array() && model.buffers.size() != buffers.size()) return invalidInput("buffers", "could not all be loaded");

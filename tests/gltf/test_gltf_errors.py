@@ -77,6 +77,25 @@ CASES = {
                    "animations[0].samplers[0].output: accessor 1 claims 4000000000 elements, more than rotkey reads (268435456 numbers)"),
     "weights_without_mesh": (lambda d, b: d["animations"][0]["channels"][0]["target"].update(path="weights"),
                              "animations[0].samplers[0].output: accessor 1 has type VEC4, expected SCALAR"),
+    # Members of the wrong type, which tinygltf passes over: found by fuzzing (a node named 5).
+    "node_name_number": (lambda d, b: d["nodes"][1].update(name=5), "nodes[1].name: must be a string, got 5"),
+    "animation_name_array": (lambda d, b: d["animations"][0].update(name=["walk"]), "animations[0].name: must be a string, got an array"),
+    "path_null": (lambda d, b: d["animations"][0]["channels"][0]["target"].update(path=None),
+                  "animations[0].channels[0].target.path: must be a string, got null"),
+    "target_not_object": (lambda d, b: d["animations"][0]["channels"][0].update(target="A"),
+                          "animations[0].channels[0].target: must be an object, got a string"),
+    "interpolation_number": (lambda d, b: sampler(d).update(interpolation=1), "animations[0].samplers[0].interpolation: must be a string, got 1"),
+    "normalized_number": (lambda d, b: d["accessors"][1].update(normalized=1), "accessors[1].normalized: must be true or false, got 1"),
+    "byte_offset_string": (lambda d, b: d["bufferViews"][1].update(byteOffset="16"), "bufferViews[1].byteOffset: must be a whole number, got a string"),
+    "byte_offset_negative": (lambda d, b: d["bufferViews"][1].update(byteOffset=-16), "bufferViews[1].byteOffset: must be a whole number, got -16"),
+    "meshes_not_array": (lambda d, b: d.update(meshes=5), "meshes: must be an array, got 5"),
+    "scene_not_object": (lambda d, b: d["scenes"].append(0), "scenes[1]: must be an object, got 0"),
+    # Members the schema requires, which tinygltf refuses without naming the object.
+    "sampler_input_missing": (lambda d, b: sampler(d).pop("input"), "animations[0].samplers[0].input: missing (glTF requires a whole number)"),
+    "camera_type_unknown": (lambda d, b: d.update(cameras=[{"type": "fisheye"}]),
+                            'cameras[0].type: unknown camera type "fisheye" (glTF has perspective and orthographic)'),
+    "camera_without_projection": (lambda d, b: d.update(cameras=[{"type": "orthographic"}]), "cameras[0].orthographic: missing (glTF requires an object)"),
+    "skin_joint_name": (lambda d, b: d.update(skins=[{"joints": [0, "B"]}]), "skins[0].joints[1]: must be a whole number, got a string"),
 }
 
 
@@ -95,6 +114,18 @@ def test_bad_gltf_is_refused_by_message(tmp_path, case):
         assert stdout == b""
     assert sorted(os.listdir(tmp_path)) == ["bad.gltf"]
     assert source.read_bytes() == before
+
+
+def test_tinygltf_is_quoted_for_what_stopped_it_not_for_what_it_read_anyway(tmp_path):
+    """tinygltf notes a channel without a node (KHR_animation_pointer's) and reads on; when
+    something else then stops it (a light without its type), that is what the message says."""
+    def mutate(d, b):
+        d["animations"][0]["channels"].append({"sampler": 0, "target": {"path": "pointer"}})
+        d["extensions"] = {"KHR_lights_punctual": {"lights": [{"color": [1, 1, 1]}]}}
+    source = write(tmp_path, base_asset(), mutate)
+    code, _, err = run("convert", source, "-o", tmp_path / "o.glb")
+    assert code == 2
+    assert err == f"rotkey: error: {source}: glTF: 'type' property is missing\n"
 
 
 def test_weights_need_a_mesh_with_morph_targets(tmp_path):

@@ -180,6 +180,8 @@ emit("gltf/time_nan.gltf", gltf(uri="data:application/octet-stream;base64," + ba
 emit("gltf/data_uri_longer.gltf", gltf(uri="data:application/octet-stream;base64," + base64.b64encode(BINARY + bytes(8)).decode()), GLTF, "buffers[0].uri: holds 68 bytes, byteLength says 60")
 emit("gltf/data_uri_not_base64.gltf", gltf(uri="data:application/octet-stream," + "A" * 80), GLTF, "buffers[0].uri: data: URI \"data:application/octet-stream,\" is not one rotkey reads (data:application/octet-stream;base64, or data:application/gltf-buffer;base64,)")
 emit("gltf/byte_length_negative.gltf", gltf(lambda d: d["buffers"][0].update(byteLength=-60)), GLTF, "buffers[0].byteLength: must be a whole number of bytes, got -60")
+emit("gltf/node_name_number.gltf", gltf(lambda d: d["nodes"][0].update(name=5)), GLTF, "nodes[0].name: must be a string, got 5")
+emit("gltf/interpolation_null.gltf", gltf(lambda d: sampler(d).update(interpolation=None)), GLTF, "animations[0].samplers[0].interpolation: must be a string, got null")
 emit("gltf/not_an_object.gltf", "[]", GLTF, "/: not a glTF asset (the JSON is an array, not an object)")
 emit("gltf/a_number.gltf", "42", GLTF, "/: not a glTF asset (the JSON is a number, not an object)")
 emit("gltf/not_json.gltf", "glTF\x02\x00\x00\x00", GLTF, "line 1, column 1: not valid glTF JSON: syntax error while parsing value - invalid literal; last read: 'g'")
