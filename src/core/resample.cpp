@@ -167,8 +167,9 @@ bool turnsTooFar(const RotationCurve& curve, double t0, double t1) {
 // time on each piece, so the largest error is at a piece end). Other curves are checked at
 // kMinChecksPerInterval points or more (no more than kMaxCheckSpacingRad of turn apart) plus
 // every input key. Step curves are not checked at their own keys: there they jump, and a grid
-// time one rounding step away is no error.
-void curveCheckPoints(const RotationCurve& curve, double t0, const Quat& q0, double t1, std::vector<double>& times, std::vector<Quat>& values) {
+// time one rounding step away is no error. Out of line: inlined into checkPoints, it made GCC
+// split the slerp chains' path of checkPoints in two (3% more instructions with a tolerance).
+[[gnu::noinline]] void curveCheckPoints(const RotationCurve& curve, double t0, const Quat& q0, double t1, std::vector<double>& times, std::vector<Quat>& values) {
   const auto [first, last] = keysInside(curve, t0, t1);
   const auto add = [&](double t, const Quat& q) {
     times.push_back(t);
