@@ -145,6 +145,55 @@ def sample(channel, t):
     return v
 
 
+def sample_many(channel, ts):
+    """sample() at each of the times ts, as rows: the same formulas on arrays."""
+    times, values = channel["times"], channel["values"]
+    cubic = channel["interpolation"] == "CUBICSPLINE"
+    at = values[:, 1] if cubic else values[:, 0]
+    rotation = channel["path"] == "rotation"
+    ts = np.asarray(ts, float)
+    if len(times) == 1:
+        v = np.repeat(at[:1], len(ts), axis=0)
+    else:
+        k = np.clip(np.searchsorted(times, ts, side="right") - 1, 0, len(times) - 2)
+        dt = (times[k + 1] - times[k])[:, None]
+        u = (ts[:, None] - times[k][:, None]) / dt
+        if channel["interpolation"] == "STEP":
+            v = at[k]
+        elif cubic:
+            p0, m0, p1, m1 = values[k, 1], values[k, 2] * dt, values[k + 1, 1], values[k + 1, 0] * dt
+            v = (2 * u**3 - 3 * u**2 + 1) * p0 + (u**3 - 2 * u**2 + u) * m0 + (-2 * u**3 + 3 * u**2) * p1 + (u**3 - u**2) * m1
+        elif rotation:
+            v = slerp_rows(at[k] / np.linalg.norm(at[k], axis=1)[:, None], at[k + 1] / np.linalg.norm(at[k + 1], axis=1)[:, None], u)
+        else:
+            v = at[k] + (at[k + 1] - at[k]) * u
+        v = np.where((ts <= times[0])[:, None], at[0], np.where((ts >= times[-1])[:, None], at[-1], v))
+    if rotation:
+        v = v / np.linalg.norm(v, axis=1)[:, None]
+    return v
+
+
+def slerp_rows(a, b, u):
+    """slerp() row by row: a and b arrays of unit quaternions, u a column of weights."""
+    d = np.sum(a * b, axis=1)
+    b = np.where((d < 0)[:, None], -b, b)
+    d = np.abs(d)
+    near = a + (b - a) * u
+    near = near / np.linalg.norm(near, axis=1)[:, None]
+    theta = np.arccos(np.minimum(1.0, d))[:, None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        far = (np.sin((1 - u) * theta) * a + np.sin(u * theta) * b) / np.sin(theta)
+    return np.where((d > 1 - 1e-12)[:, None], near, far)
+
+
+def rotation_angles(a, b):
+    """rotation_angle() row by row."""
+    a = a / np.linalg.norm(a, axis=1)[:, None]
+    b = b / np.linalg.norm(b, axis=1)[:, None]
+    b = np.where((np.sum(a * b, axis=1) < 0)[:, None], -b, b)
+    return 4 * np.arctan2(np.linalg.norm(a - b, axis=1), np.linalg.norm(a + b, axis=1))
+
+
 def sample_times(channel, extra=32, seed=0):
     """Key times, midpoints, and random times in and around the key range."""
     times = channel["times"]

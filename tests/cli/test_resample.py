@@ -150,20 +150,22 @@ class NaiveBezier:
         self.times = np.asarray(times, float)
         q = [Rotation.from_quat(x) for x in quats]
         n = len(q)
-        self.q, self.a, self.b = q, list(q), list(q)
+        a, b = list(q), list(q)
         for i in range(1, n - 1):
             before, after = self.times[i] - self.times[i - 1], self.times[i + 1] - self.times[i]
             doubled = rotation_slerp(q[i - 1], q[i], 1 + after / before)
             bisected = rotation_slerp(doubled, q[i + 1], 0.5)
-            self.a[i] = rotation_slerp(q[i], bisected, 1 / 3)
-            self.b[i] = rotation_slerp(q[i], self.a[i], -before / after)
-        self.a[0] = rotation_slerp(q[0], q[1], 1 / 3)
-        self.b[n - 1] = rotation_slerp(q[n - 1], q[n - 2], 1 / 3)
+            a[i] = rotation_slerp(q[i], bisected, 1 / 3)
+            b[i] = rotation_slerp(q[i], a[i], -before / after)
+        a[0] = rotation_slerp(q[0], q[1], 1 / 3)
+        b[n - 1] = rotation_slerp(q[n - 1], q[n - 2], 1 / 3)
+        self.q, self.a, self.b = (Rotation.concatenate(r) for r in (q, a, b))
 
-    def __call__(self, t):
-        t = min(max(t, self.times[0]), self.times[-1])
-        i = min(int(np.searchsorted(self.times, t, side="right")) - 1, len(self.times) - 2)
-        u = (t - self.times[i]) / (self.times[i + 1] - self.times[i])
+    def __call__(self, ts):
+        """The spline at each of the times `ts`, as quaternions (de Casteljau on all at once)."""
+        ts = np.clip(np.asarray(ts, float), self.times[0], self.times[-1])
+        i = np.minimum(np.searchsorted(self.times, ts, side="right") - 1, len(self.times) - 2)
+        u = ((ts - self.times[i]) / (self.times[i + 1] - self.times[i]))[:, None]
         p = [self.q[i], self.a[i], self.b[i + 1], self.q[i + 1]]
         while len(p) > 1:
             p = [rotation_slerp(p[k], p[k + 1], u) for k in range(len(p) - 1)]
@@ -171,7 +173,10 @@ class NaiveBezier:
 
 
 def dense_error(out, reference_at, t0, t1, per_second=2000):
-    return max(rotation_angle(sample(out, t), reference_at(t)) for t in np.linspace(t0, t1, int((t1 - t0) * per_second) + 2))
+    """The largest angle between the output as played and reference_at(times), an array of
+    quaternions for an array of times, on a grid of per_second times a second."""
+    ts = np.linspace(t0, t1, int((t1 - t0) * per_second) + 2)
+    return max(rotation_angle(sample(out, t), r) for t, r in zip(ts, reference_at(ts)))
 
 
 @pytest.mark.parametrize("kind", ["long_smooth", "holds", "swing_270"])
@@ -190,7 +195,7 @@ def test_reduction_bound_holds(tmp_path, kind):
     asset, report, _ = resample_json(tmp_path, [quaternion_track(times, quats)], "--fps", "30", "--method", "slerp", "--tolerance", str(tolerance))
     out = channel(asset)
     reference = Slerp(times, Rotation.from_quat(quats))
-    worst = dense_error(out, lambda t: reference(min(max(t, times[0]), times[-1])).as_quat(), times[0], times[-1])
+    worst = dense_error(out, lambda ts: reference(np.clip(ts, times[0], times[-1])).as_quat(), times[0], times[-1])
     assert worst <= np.radians(tolerance) * 1.001 + 1e-6
     assert report[0]["max_error_deg"] <= tolerance
     assert report[0]["keys_out"] < report[0]["keys_in"] / 2
@@ -211,7 +216,7 @@ def test_reduction_bound_property_over_random_clips(tmp_path, seed, method):
     # Bézier construction written on scipy's rotations).
     if method == "slerp":
         reference = Slerp(times, Rotation.from_quat(quats))
-        ref = lambda t: reference(min(max(t, times[0]), times[-1])).as_quat()  # noqa: E731
+        ref = lambda ts: reference(np.clip(ts, times[0], times[-1])).as_quat()  # noqa: E731
     else:
         ref = NaiveBezier(times, quats)
     worst = dense_error(out, ref, times[0], times[-1], per_second=1500)

@@ -9,7 +9,7 @@ import pytest
 from scipy.spatial.transform import Rotation, Slerp
 
 from gltf_builder import Builder, random_rotations
-from gltf_oracle import Asset, rotation_angle, sample, sample_times
+from gltf_oracle import Asset, rotation_angle, rotation_angles, sample, sample_many, sample_times
 from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, run, validate, write_json
 
 DATA = os.path.join(SOURCE_DIR, "tests", "data", "gltf")
@@ -22,9 +22,9 @@ def playback_error(before, after):
     assert sorted(a) == sorted(b)
     worst = 0.0
     for key, ca in a.items():
-        for t in sample_times(ca, extra=40):
-            va, vb = sample(ca, t), sample(b[key], t)
-            worst = max(worst, rotation_angle(va, vb) if ca["path"] == "rotation" else float(np.max(np.abs(va - vb))))
+        ts = sample_times(ca, extra=40)
+        va, vb = sample_many(ca, ts), sample_many(b[key], ts)
+        worst = max(worst, float(np.max(rotation_angles(va, vb) if ca["path"] == "rotation" else np.abs(va - vb))))
     return worst
 
 

@@ -7,7 +7,7 @@ import os
 import numpy as np
 import pytest
 
-from gltf_oracle import Asset, rotation_angle, sample, sample_times
+from gltf_oracle import Asset, rotation_angles, sample_many, sample_times
 from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, run, validate
 
 DATA = os.path.join(SOURCE_DIR, "tests", "data", "gltf")
@@ -23,12 +23,13 @@ def assert_same_playback(before, after, tolerance=1e-6):
     for key, a in a_channels.items():
         b = b_channels[key]
         assert a["name"] == b["name"]
-        for t in sample_times(a):
-            va, vb = sample(a, t), sample(b, t)
-            if a["path"] == "rotation":
-                assert rotation_angle(va, vb) < tolerance, (key, t)
-            else:
-                assert np.max(np.abs(va - vb)) <= tolerance * (1 + np.max(np.abs(va))), (key, t)
+        ts = sample_times(a)
+        va, vb = sample_many(a, ts), sample_many(b, ts)
+        if a["path"] == "rotation":
+            bad = rotation_angles(va, vb) >= tolerance
+        else:
+            bad = np.max(np.abs(va - vb), axis=1) > tolerance * (1 + np.max(np.abs(va), axis=1))
+        assert not bad.any(), (key, ts[bad][:5])
 
 
 def accessor_summary(asset, index):
