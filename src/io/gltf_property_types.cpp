@@ -57,14 +57,16 @@ Status wrongKind(const std::string& where, Kind kind, const json& value) {
   return invalidInput(where, std::string("must be ") + kindName(kind) + ", got " + describe(value));
 }
 
+Status missing(const std::string& where, Kind kind) {
+  return invalidInput(where, std::string("missing (glTF requires ") + kindName(kind) + ")");
+}
+
 Status checkMembers(const json& object, const std::string& where, std::initializer_list<Member> members) {
   for (const Member& member : members) {
     auto it = object.find(member.key);
     const std::string member_where = where.empty() ? member.key : where + "." + member.key;
     if (it == object.end()) {
-      if (member.required) {
-        return invalidInput(member_where, std::string("missing (glTF requires ") + kindName(member.kind) + ")");
-      }
+      if (member.required) return missing(member_where, member.kind);
     } else if (!hasKind(*it, member.kind)) {
       return wrongKind(member_where, member.kind, *it);
     }
@@ -77,7 +79,7 @@ template <typename Check>
 Status checkChildObject(const json& object, const std::string& where, const char* key, bool required, Check check) {
   auto it = object.find(key);
   if (it == object.end()) {
-    return required ? invalidInput(where + "." + key, "missing (glTF requires an object)") : Status::success();
+    return required ? missing(where + "." + key, Kind::kObject) : Status::success();
   }
   if (!it->is_object()) return wrongKind(where + "." + key, Kind::kObject, *it);
   return check(*it, where + "." + key);
@@ -89,7 +91,7 @@ Status checkEachObject(const json& object, const std::string& where, const char*
   auto it = object.find(key);
   const std::string array_where = where.empty() ? key : where + "." + key;
   if (it == object.end()) {
-    return required ? invalidInput(array_where, "missing (glTF requires an array)") : Status::success();
+    return required ? missing(array_where, Kind::kArray) : Status::success();
   }
   if (!it->is_array()) return wrongKind(array_where, Kind::kArray, *it);
   for (size_t n = 0; n < it->size(); ++n) {
