@@ -130,10 +130,9 @@ int morphTargetCount(const json& document, size_t node) {
   if (!n.contains("mesh") || !n["mesh"].is_number_unsigned()) return -1;
   const size_t mesh = n["mesh"].get<size_t>();
   if (!document.contains("meshes") || mesh >= document["meshes"].size()) return -1;
-  const json& primitives = document["meshes"][mesh].value("primitives", json::array());
-  if (!primitives.is_array() || primitives.empty() || !primitives[0].is_object()) return -1;
-  const json& targets = primitives[0].value("targets", json::array());
-  return targets.is_array() ? static_cast<int>(targets.size()) : -1;
+  const json& primitives = document["meshes"][mesh]["primitives"];
+  if (primitives.empty()) return -1;
+  return static_cast<int>(primitives[0].value("targets", json::array()).size());
 }
 
 class AnimationReader {
@@ -141,31 +140,29 @@ class AnimationReader {
   AnimationReader(const GltfAsset& asset, Clip& clip, std::vector<GltfAsset::PassThrough>& pass_through, bool defer_values)
       : document_(asset.document), buffers_(asset.buffers), clip_(clip), pass_through_(pass_through), defer_values_(defer_values) {}
 
+  // checkPropertyTypes gave every member read here the type the glTF schema gives it, and
+  // made sure of the members it requires.
   Status read() {
     auto animations = document_.find("animations");
     if (animations == document_.end()) return Status::success();
-    if (!animations->is_array()) return invalidInput("animations", "must be an array");
-    const size_t node_count = document_.contains("nodes") && document_["nodes"].is_array() ? document_["nodes"].size() : 0;
+    const size_t node_count = document_.contains("nodes") ? document_["nodes"].size() : 0;
     for (size_t a = 0; a < animations->size(); ++a) {
       const json& animation = (*animations)[a];
       const std::string where = "animations[" + std::to_string(a) + "]";
-      if (!animation.is_object()) return invalidInput(where, "must be an object");
-      const json& channels = animation.value("channels", json::array());
-      const json& samplers = animation.value("samplers", json::array());
-      if (!channels.is_array() || !samplers.is_array()) return invalidInput(where, "channels and samplers must be arrays");
+      const json& channels = animation["channels"];
+      const json& samplers = animation["samplers"];
       std::string name = animation.value("name", "");
       if (name.empty() && animations->size() > 1) name = "animation " + std::to_string(a);
       for (size_t c = 0; c < channels.size(); ++c) {
         const json& channel = channels[c];
         const std::string channel_where = at(where, "channels", c);
-        if (!channel.is_object()) return invalidInput(channel_where, "must be an object");
-        const json& sampler_index = channel.value("sampler", json());
+        const json& sampler_index = channel["sampler"];
         if (!sampler_index.is_number_unsigned() || sampler_index.get<uint64_t>() >= samplers.size()) {
           return invalidInput(channel_where + ".sampler", "sampler " + sampler_index.dump() + " does not exist (the animation has " + std::to_string(samplers.size()) + ")");
         }
         const size_t s = sampler_index.get<size_t>();
-        const json& target = channel.value("target", json::object());
-        const std::string path_name = target.is_object() ? target.value("path", "") : "";
+        const json& target = channel["target"];
+        const std::string path_name = target["path"].get<std::string>();
         Path path;
         if (path_name == "rotation") path = Path::kRotation;
         else if (path_name == "translation") path = Path::kTranslation;
@@ -208,7 +205,7 @@ class AnimationReader {
 
   size_t nameCount(const std::string& name) {
     if (name_counts_.empty()) {
-      for (const json& node : document_["nodes"]) name_counts_[node.is_object() ? node.value("name", "") : ""]++;
+      for (const json& node : document_["nodes"]) name_counts_[node.value("name", "")]++;
     }
     auto it = name_counts_.find(name);
     return name.empty() || it == name_counts_.end() ? 0 : it->second;
@@ -216,7 +213,6 @@ class AnimationReader {
   std::map<std::string, size_t> name_counts_;
 
   Status readSampler(const json& sampler, const std::string& where, Track& track) {
-    if (!sampler.is_object()) return invalidInput(where, "must be an object");
     const std::string interpolation = sampler.value("interpolation", "LINEAR");
     bool known = false;
     track.interpolation = interpolationFor(interpolation, track.path, &known);
@@ -492,7 +488,7 @@ size_t nodeCount(const GltfAsset& asset) {
 
 std::string nodeName(const GltfAsset& asset, size_t node) {
   const json& n = asset.document["nodes"][node];
-  return n.is_object() ? n.value("name", "") : "";
+  return n.value("name", "");
 }
 
 }  // namespace rotkey::io
