@@ -92,6 +92,7 @@ CASES = {
     "scene_not_object": (lambda d, b: d["scenes"].append(0), "scenes[1]: must be an object, got 0"),
     # Members the schema requires, which tinygltf refuses without naming the object.
     "sampler_input_missing": (lambda d, b: sampler(d).pop("input"), "animations[0].samplers[0].input: missing (glTF requires a whole number)"),
+    "channels_missing": (lambda d, b: d["animations"][0].pop("channels"), "animations[0].channels: missing (glTF requires an array)"),
     "camera_type_unknown": (lambda d, b: d.update(cameras=[{"type": "fisheye"}]),
                             'cameras[0].type: unknown camera type "fisheye" (glTF has perspective and orthographic)'),
     "camera_without_projection": (lambda d, b: d.update(cameras=[{"type": "orthographic"}]), "cameras[0].orthographic: missing (glTF requires an object)"),
