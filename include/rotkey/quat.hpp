@@ -31,10 +31,17 @@ Quat quatMultiply(const Quat& q, const Quat& p);
 Quat quatConjugate(const Quat& q);
 // [w, -v] / |q|^2. Precondition: q is not zero.
 Quat quatInverse(const Quat& q);
-double quatDot(const Quat& a, const Quat& b);
-double quatLength(const Quat& q);
+// Inline, with quatLength and quatNormalize: the resampling's inner loops take several a point,
+// and left to link-time inlining some of them stay calls.
+inline double quatDot(const Quat& a, const Quat& b) { return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z; }
+// hypot-style scaling is unnecessary: readers reject non-finite values and GLM-sized inputs
+// never approach overflow; sqrt of the dot keeps this bit-identical to a naive reference.
+inline double quatLength(const Quat& q) { return std::sqrt(quatDot(q, q)); }
 // q / |q|. Precondition: q is finite and not zero (the readers check this).
-Quat quatNormalize(const Quat& q);
+inline Quat quatNormalize(const Quat& q) {
+  const double n = quatLength(q);
+  return Quat(q.w / n, q.x / n, q.y / n, q.z / n);
+}
 // The sign of q with w >= 0 (the same rotation); used for canonical forms.
 Quat quatCanonical(const Quat& q);
 

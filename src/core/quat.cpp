@@ -19,21 +19,6 @@ Quat quatInverse(const Quat& q) {
   return Quat(q.w / n2, -q.x / n2, -q.y / n2, -q.z / n2);
 }
 
-double quatDot(const Quat& a, const Quat& b) {
-  return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
-}
-
-double quatLength(const Quat& q) {
-  // hypot-style scaling is unnecessary: readers reject non-finite values and GLM-sized inputs
-  // never approach overflow; sqrt of the dot keeps this bit-identical to a naive reference.
-  return std::sqrt(quatDot(q, q));
-}
-
-Quat quatNormalize(const Quat& q) {
-  const double n = quatLength(q);
-  return Quat(q.w / n, q.x / n, q.y / n, q.z / n);
-}
-
 Quat quatCanonical(const Quat& q) { return q.w < 0.0 ? -q : q; }
 
 Vec3 quatLog(const Quat& q) {
