@@ -56,6 +56,7 @@ add_library(rotkey_core STATIC
   src/core/refine.cpp
   src/core/express.cpp
   src/core/reduce.cpp
+  src/core/chain_check_points.cpp
   src/core/resample.cpp
   src/core/track_stats.cpp
 )

@@ -10,6 +10,7 @@ add_executable(rotkey_unit_tests
   unit/test_slerp_chain.cpp
   unit/test_slerp_weight.cpp
   unit/test_chord.cpp
+  unit/test_chain_check_points.cpp
   unit/test_playback.cpp
   unit/test_json.cpp
   unit/test_gltf_member_types.cpp

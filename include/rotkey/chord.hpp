@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 
 #include "rotkey/quat.hpp"
 
@@ -59,6 +60,35 @@ class Chord {
   double t0_, inverse_span_;
 
   Quat farAt(double u) const;  // at() beyond kPolynomialMaxAngle
+};
+
+// A bound of how far slerp from a to b strays from points, without setting up its Chord: the
+// straight 4-D line L(u) = a + u·(b − a) is within u(1 − u)·X²/2 of slerp's great circle c(u)
+// (c − L is zero at both ends and (c − L)'' = c'' has length X², X the 4-D angle between a
+// and b), and X ≤ 1.0038·|a − b| up to |a − b| = kMaxChord. A chord that is within a tolerance
+// by this bound at every point is within it: where most are (the refinement's grid intervals),
+// most points cost a line instead of a chord's set-up and polynomials.
+class ChordLine {
+ public:
+  static constexpr double kMaxChord = 0.3;
+
+  // b sign-matched to a (a · b ≥ 0), t1 > t0.
+  ChordLine(const Quat& a, const Quat& b, double t0, double t1)
+      : start_(a), step_(b - a), t0_(t0), span_(t1 - t0), curvature_(0.504 * quatDot(step_, step_)) {}
+  bool usable() const { return curvature_ <= 0.504 * kMaxChord * kMaxChord; }
+  // Whether |c(u) − q| ≤ distance at time t in [t0, t1] by the bound (when usable()). Squared:
+  // no root to wait for.
+  bool within(double t, const Quat& q, double distance) const {
+    const double u = (t - t0_) / span_;
+    const Quat off_line = start_ + step_ * u - q;
+    const double room = distance - u * (1 - u) * curvature_;
+    return room >= 0 && quatDot(off_line, off_line) <= room * room;
+  }
+
+ private:
+  Quat start_, step_;
+  double t0_, span_;
+  double curvature_;  // 0.504·|a − b|²: the bound of |c − L| is u(1 − u) times this
 };
 
 // |a − b|² with b's sign matched to a: for unit quaternions 4·sin²(θ/4), θ the angle between

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "rotkey/chain_check_points.hpp"
 #include "rotkey/chord.hpp"
 #include "rotkey/key_snap.hpp"
 #include "rotkey/number_format.hpp"
@@ -203,19 +204,14 @@ bool turnsTooFar(const RotationCurve& curve, double t0, double t1) {
 }
 
 // The check points strictly inside (t0, t1) with the curve's values there, appended to `times`
-// and `values` (curveCheckPoints, or as below for slerp chains); p0, q0 and p1, q1 are the
+// and `values` (curveCheckPoints, or ChainPoints for slerp chains); p0, q0 and p1, q1 are the
 // positions (locate()) and values of the curve at t0 and t1. Returns an upper bound of the
 // angle the curve turns within (t0, t1) where the points give one for free, or +inf.
 //
-// On a slerp chain the points are the corners (the keys strictly inside) and the middles of the
-// pieces between them, each one great-circle arc: a corner's value is its key, a middle's the
-// normalised sum of its piece's ends (slerp at half the arc, without its trigonometry), and a
-// piece turns at most π times its chord. A piece whose chord squared is at most
-// `unchecked_arc_squared` gets no middle: checked against a tolerance, its ends bound it (see
-// arcNeedsMiddleCheck). Keys that snap to t0 but come after it (or to t1, before it) are
-// corners too, without points of their own, like every key that snaps: the pieces start at
-// the last of them (end at the first), and the slivers beyond, shorter than the snap, add to
-// the turn only.
+// On a slerp chain the corners are the keys strictly inside. Keys that snap to t0 but come
+// after it (or to t1, before it) are corners too, without points of their own, like every key
+// that snaps: the pieces start at the last of them (end at the first), and the slivers beyond,
+// shorter than the snap, add to the turn only.
 double checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, const Quat& q0, double t1, SegmentPosition p1, const Quat& q1,
                    double unchecked_arc_squared, std::vector<double>& times, std::vector<Quat>& values) {
   const std::vector<double>& key_times = curve.track().times;
@@ -234,45 +230,17 @@ double checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, co
     begin = std::min(inside_begin, from_t1);
     end = std::max(begin, std::min(inside_end, from_t1));
   }
-  // The turn is at most π Σ chord ≤ π √(n Σ chord²) over n pieces and slivers: no root a piece.
-  double chords_squared = 0;
-  int pieces = 0;
-  const Quat* previous = &q0;
-  double previous_time = t0;
-  const auto squaredChordTo = [&](const Quat& next) {
-    const Quat difference = *previous - next;
-    const double chord_squared = quatDot(difference, difference);
-    chords_squared += chord_squared;
-    ++pieces;
-    return chord_squared;
-  };
-  const auto sliver = [&](size_t k) {
-    squaredChordTo(keys[k]);
-    previous = &keys[k];
-    previous_time = key_times[k];
-  };
-  const auto piece = [&](double next_time, const Quat& next) {
-    if (!(squaredChordTo(next) <= unchecked_arc_squared)) {
-      times.push_back(0.5 * (previous_time + next_time));
-      values.push_back(quatNormalize(*previous + next));
-    }
-    previous = &next;
-    previous_time = next_time;
-  };
-  for (size_t k = after_t0; k < begin; ++k) sliver(k);
-  for (size_t k = begin; k < end; ++k) {
-    piece(key_times[k], keys[k]);
-    times.push_back(key_times[k]);
-    values.push_back(keys[k]);
-  }
+  ChainPoints points(t0, q0, unchecked_arc_squared, times, values);
+  for (size_t k = after_t0; k < begin; ++k) points.sliver(key_times[k], keys[k]);
+  for (size_t k = begin; k < end; ++k) points.corner(key_times[k], keys[k]);
   if (end < from_t1) {
-    piece(key_times[end], keys[end]);
-    for (size_t k = end + 1; k < from_t1; ++k) sliver(k);
-    squaredChordTo(q1);
+    points.piece(key_times[end], keys[end]);
+    for (size_t k = end + 1; k < from_t1; ++k) points.sliver(key_times[k], keys[k]);
+    points.lastSliver(q1);
   } else {
-    piece(t1, q1);
+    points.piece(t1, q1);
   }
-  return kPi * std::sqrt(pieces * chords_squared);
+  return points.turnBound();
 }
 
 Quat matchSign(const Quat& previous, const Quat& q) { return quatDot(previous, q) < 0 ? -q : q; }
@@ -481,6 +449,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     const size_t expected = isSlerpChain(curve) ? grid.size() + 2 * curve.keys().size() : (kMinChecksPerInterval + 1) * grid.size();
     accepted.times.reserve(expected);
     accepted.values.reserve(expected);
+    accepted.intervals.reserve(grid.size());
   }
   KeySequence dense;
   // A grid key each, and room for the keys of split intervals: growing would copy them all.
@@ -551,7 +520,25 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       // bound does not clear asks turnsTooFar. With a tolerance, every chord is checked too.
       GridWalk walk(curve.track().times);
       SegmentPosition previous = walk.position(grid[0]);
+      std::optional<ChainIntervals> chain;
+      if (options.tolerance_rad && isSlerpChain(curve)) chain.emplace(curve, limit, unchecked_arc_squared);
+      bool previous_stale = false;  // after an interval ChainIntervals accepted
       for (size_t k = 1; k < grid.size(); ++k) {
+        // The start is where the last interval ended, as needs_split() would take it.
+        if (chain && end_time == grid[k - 1]) {
+          const size_t begin = accepted.times.size();
+          Quat end;
+          if (chain->accept(grid[k - 1], end_value, grid[k], accepted.times, accepted.values, &end)) {
+            accepted.intervals.push_back({grid[k - 1], grid[k], begin});
+            end_time = grid[k];
+            end_value = end;
+            appendKey(grid[k], end, dense);
+            previous_stale = true;
+            continue;
+          }
+        }
+        if (previous_stale) previous = walk.position(grid[k - 1]);
+        previous_stale = false;
         const SegmentPosition p = walk.position(grid[k]);
         bool wide, split;
         if (options.tolerance_rad) {

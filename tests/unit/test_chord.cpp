@@ -115,5 +115,41 @@ TEST(Chord, WhereAnArcNeedsNoMiddleCheckItsEndsBoundItsInside) {
   EXPECT_GT(bounded, 500);
 }
 
+// The line between a chord's ends strays from its great circle by at most ChordLine's
+// curvature term, which is tight (within 1%) for the longest chords it takes: a smaller
+// constant would not bound them. A point beyond the line, on the side away from the circle, is
+// where the bound has no slack but that term.
+TEST(ChordLine, BoundsTheDistanceFromSlerpUpToItsLongestChord) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  double tightest = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double chord_length = trial == 0 ? 0.9999 * ChordLine::kMaxChord : ChordLine::kMaxChord * std::fabs(unit(random));
+    const Quat a = test::aboutAxis(glm::normalize(Vec3(unit(random), unit(random), unit(random)) + Vec3(0, 0, 1e-3)), 3 * unit(random));
+    const Vec3 axis = glm::normalize(Vec3(unit(random), unit(random), unit(random)) + Vec3(1e-3, 0, 0));
+    // |a − b| = 2·sin(θ/4) for a rotation by θ.
+    const Quat b = quatMultiply(a, test::aboutAxis(axis, 4 * std::asin(chord_length / 2)));
+    const ChordLine line(a, b, 1.0, 1.5);
+    ASSERT_TRUE(line.usable()) << trial;
+    const Chord chord(a, b, 1.0, 1.5);
+    for (int j = 1; j < 16; ++j) {
+      const double u = j / 16.0, t = 1.0 + 0.5 * u;
+      const Quat on_circle = chord.at(t), on_line = a + (b - a) * u;
+      const Quat beyond = on_line - (on_circle - on_line);
+      const double distance = quatLength(on_circle - beyond);
+      // Within at the bound's own value, a hair above the true distance, and not a hair below.
+      const double bound = quatLength(on_line - beyond) + u * (1 - u) * 0.504 * quatDot(b - a, b - a);
+      EXPECT_LE(distance, bound * (1 + 1e-12)) << trial << " " << u;
+      EXPECT_TRUE(line.within(t, beyond, bound * (1 + 1e-12))) << trial << " " << u;
+      EXPECT_FALSE(line.within(t, beyond, bound * (1 - 1e-12))) << trial << " " << u;
+      const Quat near = on_circle + Quat(1e-4 * unit(random), 1e-4 * unit(random), 1e-4 * unit(random), 1e-4 * unit(random));
+      EXPECT_FALSE(line.within(t, near, quatLength(on_circle - near) * (1 - 1e-12))) << trial << " " << u;
+      tightest = std::max(tightest, distance / bound);
+    }
+  }
+  EXPECT_GT(tightest, 0.99);
+  EXPECT_FALSE(ChordLine(Quat(1, 0, 0, 0), Quat(std::cos(0.33), std::sin(0.33), 0, 0), 0, 1).usable());  // |a − b| = 2·sin(0.165) ≈ 0.33
+}
+
 }  // namespace
 }  // namespace rotkey

@@ -1,0 +1,104 @@
+// The check points of slerp chains, where the tolerance refinement compares a grid interval's
+// chord with the curve: the keys inside the interval (the chain's corners) and the middles of
+// the arcs between them. ChainPoints walks an interval's pieces for the refinement's general path
+// (checkPoints in resample.cpp) and for ChainIntervals, its common case without searches.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "rotkey/playback.hpp"
+#include "rotkey/quat.hpp"
+
+namespace rotkey {
+
+// The check points of a slerp chain walked piece by piece from (t0, q0), appended to `times`
+// and `values`: each piece (one great-circle arc) gets its middle, the normalised sum of its
+// ends (slerp at half the arc, without its trigonometry), unless its chord squared is at most
+// `unchecked_arc_squared` (checked against a tolerance, its ends bound it: see
+// arcNeedsMiddleCheck); each corner, a key, is a point itself. A piece turns at most π times
+// its chord, so the walk bounds the turn: π Σ chord ≤ π √(n Σ chord²) over n pieces and
+// slivers, no root a piece.
+class ChainPoints {
+ public:
+  ChainPoints(double t0, const Quat& q0, double unchecked_arc_squared, std::vector<double>& times, std::vector<Quat>& values)
+      : previous_(&q0), previous_time_(t0), unchecked_arc_squared_(unchecked_arc_squared), times_(times), values_(values) {}
+
+  // To a key that snaps to an end: it adds to the turn only.
+  void sliver(double t, const Quat& q) {
+    squaredChordTo(q);
+    moveTo(t, q);
+  }
+  // To the end of a piece (q must outlive the walk).
+  void piece(double t, const Quat& q) {
+    if (!(squaredChordTo(q) <= unchecked_arc_squared_)) {
+      times_.push_back(0.5 * (previous_time_ + t));
+      values_.push_back(quatNormalize(*previous_ + q));
+    }
+    moveTo(t, q);
+  }
+  // To a corner: a piece, then the key.
+  void corner(double t, const Quat& q) {
+    piece(t, q);
+    times_.push_back(t);
+    values_.push_back(q);
+  }
+  // The turn to q, the end, from a sliver.
+  void lastSliver(const Quat& q) { squaredChordTo(q); }
+  double turnBound() const { return kPi * std::sqrt(pieces_ * chords_squared_); }
+  // Whether turnBound() is below `angle` by more than its rounding, without the root.
+  bool turnsLessThan(double angle) const { return pieces_ * chords_squared_ < (angle / kPi) * (angle / kPi) * (1 - 1e-12); }
+
+ private:
+  double squaredChordTo(const Quat& next) {
+    const Quat difference = *previous_ - next;
+    const double chord_squared = quatDot(difference, difference);
+    chords_squared_ += chord_squared;
+    ++pieces_;
+    return chord_squared;
+  }
+  void moveTo(double t, const Quat& q) {
+    previous_ = &q;
+    previous_time_ = t;
+  }
+
+  const Quat* previous_;
+  double previous_time_;
+  double unchecked_arc_squared_;
+  std::vector<double>& times_;
+  std::vector<Quat>& values_;
+  double chords_squared_ = 0;
+  int pieces_ = 0;
+};
+
+// The tolerance refinement's common case on a slerp chain, the general path's work without its
+// searches: a grid interval (t0, t1] whose ends and inner keys are clear of each other's snaps
+// (so that every key inside is a corner with points, and the curve at t1 is its sample), which
+// does not turn too far, and whose chord from `start`, the curve at t0, stays within `limit` of
+// the curve at every check point (checkPoints' points, the same values). Most intervals are,
+// and this is where the refinement spends its time.
+class ChainIntervals {
+ public:
+  ChainIntervals(const RotationCurve& curve, double limit, double unchecked_arc_squared)
+      : curve_(curve), limit_(limit), line_limit_(std::sqrt(limit) * (1 - 1e-9)), unchecked_arc_squared_(unchecked_arc_squared) {}
+
+  // If (t0, t1] is such an interval: its check points appended to `times` and `values`, the
+  // curve at t1 into *end, and true. If not, false and nothing appended. t0 must not decrease
+  // from one call to the next.
+  bool accept(double t0, const Quat& start, double t1, std::vector<double>& times, std::vector<Quat>& values, Quat* end);
+
+ private:
+  // Whether ChordLine's bound puts the chord within the limit at the points from `begin` on (a
+  // hair inside it, so that the chord's own rounding could not say otherwise).
+  bool lineKeepsWithin(const Quat& start, const Quat& end, double t0, double t1, const std::vector<double>& times, const std::vector<Quat>& values,
+                       size_t begin) const;
+
+  const RotationCurve& curve_;
+  double limit_;
+  double line_limit_;  // the limit as a distance, a hair inside
+  double unchecked_arc_squared_;
+  size_t after_t0_ = 0;  // the first key after the last call's t0
+};
+
+}  // namespace rotkey
