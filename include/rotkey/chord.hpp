@@ -52,6 +52,13 @@ class Chord {
   }
   // The angle between the two rotations (twice the 4-D angle the chord spans): angularDistance.
   double rotationAngle() const;
+  // rotationAngle() > angle, mostly without its root (the reduction asks it of every chord).
+  bool turnsMoreThan(double angle) const {
+    const double half_squared = 0.25 * angle * angle;
+    if (angle_squared_ < half_squared * (1 - 1e-12)) return false;
+    if (angle_squared_ > half_squared * (1 + 1e-12)) return true;
+    return rotationAngle() > angle;
+  }
 
  private:
   Quat start_;

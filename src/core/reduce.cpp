@@ -138,14 +138,16 @@ class Reducer {
   // chord's point at p's time: holds and slow turns pass without a look at their points,
   // which would make the search quadratic in the length of a hold.
   bool quickPasses(size_t i, size_t j) const {
-    return (path_[j] - path_[i]) / 2 + std::sqrt(chordSquared(keys_.values[i], keys_.values[j])) <= quick_limit_;
+    const double half_path = (path_[j] - path_[i]) / 2;
+    // Mostly the path alone is too long, and the root is not needed.
+    return half_path <= quick_limit_ && half_path + std::sqrt(chordSquared(keys_.values[i], keys_.values[j])) <= quick_limit_;
   }
 
   // Whether the chord from key i to key j is within tolerance at every point between them.
   bool within(size_t i, size_t j) {
     if (quickPasses(i, j)) return true;
     const Chord chord = chordFrom(i, j);
-    if (chord.rotationAngle() > kMaxSlerpSegmentRad) return false;
+    if (chord.turnsMoreThan(kMaxSlerpSegmentRad)) return false;
     const ChordScan looked = scan(chord, i, j, limit_);
     if (looked.worst > limit_) return false;
     last_pass_ = {i, j, looked};

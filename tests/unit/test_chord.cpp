@@ -37,6 +37,18 @@ TEST(Chord, IsSlerpOnBothSidesOfWhereItsPolynomialsStop) {
   }
 }
 
+TEST(Chord, TurnsMoreThanIsTheRotationAngleComparedRightUpToIt) {
+  for (double angle : {1e-6, 0.1, 1.0, 3.0, kPi * 179 / 180}) {
+    for (double factor : {0.5, 1 - 1e-9, 1 - 1e-13, 1.0, 1 + 1e-13, 1 + 1e-9, 1.01}) {
+      const auto [a, b] = pairApart(std::min(angle * factor, kPi));
+      const Chord chord(a, b, 0.0, 1.0);
+      EXPECT_EQ(chord.turnsMoreThan(angle), chord.rotationAngle() > angle) << angle << " " << factor;
+    }
+    const auto [a, b] = pairApart(angle);
+    EXPECT_FALSE(Chord(a, b, 0, 1).turnsMoreThan(Chord(a, b, 0, 1).rotationAngle()));
+  }
+}
+
 TEST(Chord, TakesTheShortPathWhateverTheSecondKeysSign) {
   const auto [a, b] = pairApart(0.2);
   const Chord chord(a, -b, 0.0, 1.0);
