@@ -69,12 +69,12 @@ class Chord {
   Quat farAt(double u) const;  // at() beyond kPolynomialMaxAngle
 };
 
-// A bound of how far slerp from a to b strays from points, without setting up its Chord: the
+// How far a point is from slerp between a and b, bounded without setting up their Chord: the
 // straight 4-D line L(u) = a + u·(b − a) is within u(1 − u)·X²/2 of slerp's great circle c(u)
 // (c − L is zero at both ends and (c − L)'' = c'' has length X², X the 4-D angle between a
-// and b), and X ≤ 1.0038·|a − b| up to |a − b| = kMaxChord. A chord that is within a tolerance
-// by this bound at every point is within it: where most are (the refinement's grid intervals),
-// most points cost a line instead of a chord's set-up and polynomials.
+// and b), and X ≤ 1.0038·|a − b| up to |a − b| = kMaxChord, so X²/2 ≤ 0.504·|a − b|². A chord
+// within a tolerance by this bound at every point is within it; where most are (the
+// refinement's grid intervals), a point costs a line instead of a Chord's set-up and polynomials.
 class ChordLine {
  public:
   static constexpr double kMaxChord = 0.3;
