@@ -98,6 +98,43 @@ class ChordLine {
   double curvature_;  // 0.504·|a − b|²: the bound of |c − L| is u(1 − u) times this
 };
 
+// The parabola P(u) = a + u·(b − a) + 4u(1 − u)·κ·(a + b), κ = 1/|a + b| − 1/2, through slerp's
+// ends and middle, is within 0.0084·|a − b|³ of slerp's great circle c(u) up to |a − b| =
+// kMaxChord. In the orthonormal basis (a + b)/|a + b|, (b − a)/|b − a| of their plane, with h
+// half the 4-D angle and s = u − 1/2, c = (cos 2hs, sin 2hs) and P = (1 − 4s²(1 − cos h),
+// 2s·sin h). By Taylor's theorem with its remainder, the first coordinates differ by at most
+// h⁴/96 + h⁶/720 and the second by at most h³·max|s − 4s³|/3 + h⁵/120 = h³/(9√3) + h⁵/120;
+// h ≤ 1.0038·|a − b|/2 up to kMaxChord, and the sum is at most 0.00834·|a − b|³ (its largest
+// value is 0.0081·|a − b|³). For the reduction's chords this is a few thousandths of the
+// tolerance: a point nearer than the tolerance by more than the bound is within, one farther by
+// more is beyond, and only the few in between need a Chord.
+class ChordParabola {
+ public:
+  static constexpr double kMaxChord = 0.3;
+
+  ChordParabola(const Quat& a, const Quat& b, double t0, double t1)
+      : start_(a), step_(b - a), t0_(t0), inverse_span_(1.0 / (t1 - t0)), chord_squared_(quatDot(step_, step_)) {
+    const Quat sum = a + b;
+    bulge_ = sum * (1 / std::sqrt(quatDot(sum, sum)) - 0.5);
+  }
+  // |a − b| ≤ kMaxChord (which also puts b on a's side: a · b ≥ 0.955).
+  bool usable() const { return chord_squared_ <= kMaxChord * kMaxChord; }
+  // How far P may be from the great circle (when usable()).
+  double bound() const { return 0.0084 * chord_squared_ * std::sqrt(chord_squared_); }
+  // |P(u) − q|² at time t.
+  double distanceSquared(double t, const Quat& q) const {
+    const double u = (t - t0_) * inverse_span_;
+    const Quat off = start_ + step_ * u + bulge_ * (4 * u * (1 - u)) - q;
+    return quatDot(off, off);
+  }
+
+ private:
+  Quat start_, step_;
+  Quat bulge_;  // κ·(a + b)
+  double t0_, inverse_span_;
+  double chord_squared_;  // |a − b|²
+};
+
 // |a − b|² with b's sign matched to a: for unit quaternions 4·sin²(θ/4), θ the angle between
 // the rotations. It grows with θ and is exact for small angles (no 1 − cos cancellation), so
 // chords are compared by it and converted to an angle once at the end.

@@ -43,7 +43,8 @@ struct Reduction {
   double sum_squared_error = 0;
 };
 // Without `measure`, the errors are only what the search looked at: no sum, and a largest
-// angle that leaves out chords the path-length bound passed (all within the tolerance).
+// angle that leaves out chords the path-length bound or ChordParabola passed (all within the
+// tolerance).
 Reduction reduceKeys(const KeySequence& keys, const CheckPoints& checks, double tolerance_rad, bool measure = true);
 
 }  // namespace rotkey

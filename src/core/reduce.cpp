@@ -36,7 +36,12 @@ ChordScan scanChord(const KeySequence& keys, const CheckPoints& checks, const Ch
 class Reducer {
  public:
   Reducer(const KeySequence& keys, const CheckPoints& checks, double tolerance, bool measure)
-      : keys_(keys), checks_(checks), limit_(chordSquaredFromAngle(tolerance)), measure_(measure), path_(keys.times.size()) {
+      : keys_(keys),
+        checks_(checks),
+        limit_(chordSquaredFromAngle(tolerance)),
+        limit_distance_(std::sqrt(limit_)),
+        measure_(measure),
+        path_(keys.times.size()) {
     // The length of the path through every key and check point in order, as chords (the
     // sign-matched distance in 4-D, a metric on rotations), from key 0 to each key.
     for (size_t k = 0; k + 1 < keys.times.size(); ++k) {
@@ -49,7 +54,7 @@ class Reducer {
       path_[k + 1] = path_[k] + length + std::sqrt(chordSquared(*previous, keys.values[k + 1]));
     }
     // Beyond 179° a chord is refused whatever its error, which the quick bound does not ask.
-    if (tolerance < kMaxSlerpSegmentRad) quick_limit_ = std::sqrt(limit_) * (1 - 1e-9);
+    if (tolerance < kMaxSlerpSegmentRad) quick_limit_ = limit_distance_ * (1 - 1e-9);
   }
 
   Reduction reduce() {
@@ -120,6 +125,7 @@ class Reducer {
   const KeySequence& keys_;
   const CheckPoints& checks_;
   double limit_;              // the tolerance as a chordSquared
+  double limit_distance_;     // and as a chord
   bool measure_;              // sum the errors of the kept chords and look at every one
   std::vector<double> path_;  // path_[k]: the path's length from key 0 to key k
   double quick_limit_ = -1;   // the tolerance as a chord, a hair less; below 0: none
@@ -143,9 +149,43 @@ class Reducer {
     return half_path <= quick_limit_ && half_path + std::sqrt(chordSquared(keys_.values[i], keys_.values[j])) <= quick_limit_;
   }
 
+  // Whether ChordParabola decides the chord from key i to key j: kWithin at every point, or
+  // kBeyond at one (a hair past the limit either way, beyond the rounding of a Chord's scan, so
+  // that the scan would say the same). The parabola costs a few multiply-adds a point, a Chord's
+  // set-up and polynomials several times that.
+  enum class Decided { kWithin, kBeyond, kNot };
+  Decided parabolaDecides(size_t i, size_t j) const {
+    const ChordParabola parabola(keys_.values[i], keys_.values[j], keys_.times[i], keys_.times[j]);
+    if (!parabola.usable()) return Decided::kNot;
+    const double inside = limit_distance_ * (1 - 1e-9) - parabola.bound(), beyond = limit_distance_ * (1 + 1e-9) + parabola.bound();
+    if (inside < 0) return Decided::kNot;
+    const double inside_squared = inside * inside, beyond_squared = beyond * beyond;
+    bool all_within = true;
+    // Whether the point is beyond; beyond 1.9 its chordSquared may be the distance to −q.
+    const auto beyond_at = [&](double t, const Quat& q) {
+      const double d = parabola.distanceSquared(t, q);
+      all_within = all_within && d <= inside_squared;
+      return d > beyond_squared && d <= 1.9;
+    };
+    for (size_t k = i; k < j; ++k) {
+      if (k > i && beyond_at(keys_.times[k], keys_.values[k])) return Decided::kBeyond;
+      for (size_t c = checks_.begin[k]; c < checks_.begin[k + 1]; ++c) {
+        if (beyond_at(checks_.times[c], checks_.values[c])) return Decided::kBeyond;
+      }
+    }
+    return all_within ? Decided::kWithin : Decided::kNot;
+  }
+
   // Whether the chord from key i to key j is within tolerance at every point between them.
+  // Measuring, a chord within is scanned for its errors.
   bool within(size_t i, size_t j) {
     if (quickPasses(i, j)) return true;
+    const Decided decided = parabolaDecides(i, j);
+    if (decided == Decided::kBeyond) return false;
+    if (decided == Decided::kWithin && !measure_) {
+      last_pass_ = {i, j, ChordScan{}};
+      return true;
+    }
     const Chord chord = chordFrom(i, j);
     if (chord.turnsMoreThan(kMaxSlerpSegmentRad)) return false;
     const ChordScan looked = scan(chord, i, j, limit_);

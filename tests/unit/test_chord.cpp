@@ -163,5 +163,35 @@ TEST(ChordLine, BoundsTheDistanceFromSlerpUpToItsLongestChord) {
   EXPECT_FALSE(ChordLine(Quat(1, 0, 0, 0), Quat(std::cos(0.33), std::sin(0.33), 0, 0), 0, 1).usable());  // |a − b| = 2·sin(0.165) ≈ 0.33
 }
 
+// The parabola through a chord's ends and middle strays from its great circle by at most
+// ChordParabola's bound, which is tight (within 5%) for the longest chords it takes: 0.0081 of
+// |a − b|³ would not bound them.
+TEST(ChordParabola, BoundsTheDistanceFromSlerpUpToItsLongestChord) {
+  std::mt19937 random(12);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  double tightest = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double chord_length = trial == 0 ? 0.9999 * ChordParabola::kMaxChord : ChordParabola::kMaxChord * std::fabs(unit(random));
+    const Quat a = test::aboutAxis(glm::normalize(Vec3(unit(random), unit(random), unit(random)) + Vec3(0, 0, 1e-3)), 3 * unit(random));
+    const Vec3 axis = glm::normalize(Vec3(unit(random), unit(random), unit(random)) + Vec3(1e-3, 0, 0));
+    const Quat b = quatMultiply(a, test::aboutAxis(axis, 4 * std::asin(chord_length / 2)));
+    const ChordParabola parabola(a, b, 1.0, 1.5);
+    ASSERT_TRUE(parabola.usable()) << trial;
+    EXPECT_NEAR(parabola.bound(), 0.0084 * std::pow(quatLength(b - a), 3), 1e-15) << trial;
+    const Chord chord(a, b, 1.0, 1.5);
+    for (int j = 0; j <= 64; ++j) {
+      const double t = 1.0 + 0.5 * j / 64.0;
+      const double distance = std::sqrt(parabola.distanceSquared(t, chord.at(t)));
+      EXPECT_LE(distance, parabola.bound() + 1e-15) << trial << " " << j;
+      if (parabola.bound() > 1e-6) tightest = std::max(tightest, distance / parabola.bound());
+    }
+    // Away from the circle, the distance is to the parabola.
+    const Quat off = chord.at(1.2) + Quat(0.01, -0.02, 0.005, 0.01);
+    EXPECT_NEAR(std::sqrt(parabola.distanceSquared(1.2, off)), quatLength(off - chord.at(1.2)), parabola.bound() + 1e-15) << trial;
+  }
+  EXPECT_GT(tightest, 0.95);
+  EXPECT_FALSE(ChordParabola(Quat(1, 0, 0, 0), Quat(std::cos(0.33), std::sin(0.33), 0, 0), 0, 1).usable());  // |a − b| ≈ 0.33
+}
+
 }  // namespace
 }  // namespace rotkey

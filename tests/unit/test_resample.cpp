@@ -292,6 +292,49 @@ TEST(Resample, NotMeasuredAToleranceKeepsTheSameKeysAndStillWarnsWhereItIsNotMet
   EXPECT_NE(a.report.warnings[0].find("the tolerance is not met"), std::string::npos);
 }
 
+TEST(Reduce, DecidesEveryChordAsItsPointByPointErrorDoes) {
+  // Smooth motions fast enough that most chords end within a few thousandths of the tolerance
+  // of it somewhere: where ChordParabola decides a chord, its decision is the one a Chord's
+  // scan would make. Every kept chord is within the tolerance, and the one a key longer, which
+  // the search found beyond it, is beyond.
+  size_t chords_kept = 0, longer = 0;
+  for (const double tolerance_deg : {0.1, 0.5, 2.0}) {
+    for (const double speed : {0.5, 1.5, 4.0}) {
+      KeySequence keys;
+      CheckPoints checks;
+      const auto rotation = [speed](double k) {
+        const double t = k / 60.0;
+        return quatMultiply(aboutAxis(Vec3(0, 0, 1), speed * std::sin(1.3 * t)), aboutAxis(Vec3(1, 0, 0), 0.5 * speed * std::sin(2.9 * t + 1)));
+      };
+      for (int k = 0; k < 3000; ++k) {
+        keys.times.push_back(k / 60.0);
+        keys.values.push_back(rotation(k));
+        checks.begin.push_back(checks.times.size());
+        if (k + 1 < 3000) {
+          checks.times.push_back((k + 0.4) / 60.0);
+          checks.values.push_back(rotation(k + 0.4));
+        }
+      }
+      const double tolerance = tolerance_deg * kPi / 180;
+      for (const bool measure : {false, true}) {
+        const std::vector<size_t> kept = reduceKeys(keys, checks, tolerance, measure).kept;
+        chords_kept += kept.size() - 1;
+        for (size_t s = 0; s + 1 < kept.size(); ++s) {
+          longer += kept[s + 1] > kept[s] + 1;
+          // A chord of one interval is taken without a look (the refinement made it so).
+          if (kept[s + 1] > kept[s] + 1) {
+            EXPECT_LE(chordError(keys, checks, kept[s], kept[s + 1], tolerance), tolerance) << tolerance_deg << " " << speed << " " << kept[s];
+          }
+          if (kept[s + 1] + 1 < keys.times.size()) {
+            EXPECT_GT(chordError(keys, checks, kept[s], kept[s + 1] + 1, tolerance), tolerance) << tolerance_deg << " " << speed << " " << kept[s];
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(longer, chords_kept / 2) << chords_kept;  // most chords were looked at
+}
+
 TEST(Reduce, ChordsOfHalfTurnsAreNeverKept) {
   KeySequence keys;
   CheckPoints checks;
