@@ -10,6 +10,7 @@
 
 #include "rotkey/playback.hpp"
 #include "rotkey/quat.hpp"
+#include "rotkey/reduce.hpp"
 
 namespace rotkey {
 
@@ -72,6 +73,13 @@ class ChainPoints {
   int pieces_ = 0;
 };
 
+// A grid interval the tolerance refinement accepted (an output segment), whose check points
+// start at `begin`.
+struct AcceptedInterval {
+  double t0, t1;
+  size_t begin;
+};
+
 // The tolerance refinement's common case on a slerp chain, the general path's work without its
 // searches: a grid interval (t0, t1] whose ends and inner keys are clear of each other's snaps
 // (so that every key inside is a corner with points, and the curve at t1 is its sample), which
@@ -87,6 +95,12 @@ class ChainIntervals {
   // curve at t1 into *end, and true. If not, false and nothing appended. t0 must not decrease
   // from one call to the next.
   bool accept(double t0, const Quat& start, double t1, std::vector<double>& times, std::vector<Quat>& values, Quat* end);
+  // accept() for the grid intervals (grid[k − 1], grid[k]] from k on, while they are accepted:
+  // each one's points appended to `times` and `values`, the interval to `intervals`, and the
+  // curve at its end, its sign matched to the last key, to `keys`. *start, the curve at
+  // grid[k − 1], becomes the curve at the last accepted end. Returns the first k not accepted.
+  size_t acceptRun(const std::vector<double>& grid, size_t k, Quat* start, std::vector<double>& times, std::vector<Quat>& values,
+                   std::vector<AcceptedInterval>& intervals, KeySequence& keys);
 
  private:
   // Whether ChordLine's bound puts the chord within the limit at the points from `begin` on (a

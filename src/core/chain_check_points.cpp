@@ -39,6 +39,20 @@ bool ChainIntervals::accept(double t0, const Quat& start, double t1, std::vector
   return within;
 }
 
+size_t ChainIntervals::acceptRun(const std::vector<double>& grid, size_t k, Quat* start, std::vector<double>& times, std::vector<Quat>& values,
+                                 std::vector<AcceptedInterval>& intervals, KeySequence& keys) {
+  for (; k < grid.size(); ++k) {
+    const size_t begin = times.size();
+    Quat end;
+    if (!accept(grid[k - 1], *start, grid[k], times, values, &end)) break;
+    intervals.push_back({grid[k - 1], grid[k], begin});
+    *start = end;
+    keys.times.push_back(grid[k]);
+    keys.values.push_back(quatDot(keys.values.back(), end) < 0 ? -end : end);
+  }
+  return k;
+}
+
 bool ChainIntervals::lineKeepsWithin(const Quat& start, const Quat& end, double t0, double t1, const std::vector<double>& times, const std::vector<Quat>& values,
                                      size_t begin) const {
   if (quatDot(start, end) < 0) return false;

@@ -435,11 +435,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   // The check points of the intervals the tolerance refinement accepted, in order: these
   // intervals are output segments, and the measurement below needs the same points again.
   struct Accepted {
-    struct Interval {
-      double t0, t1;
-      size_t begin;
-    };
-    std::vector<Interval> intervals;
+    std::vector<AcceptedInterval> intervals;
     std::vector<double> times;
     std::vector<Quat> values;
   } accepted;
@@ -526,15 +522,12 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       for (size_t k = 1; k < grid.size(); ++k) {
         // The start is where the last interval ended, as needs_split() would take it.
         if (chain && end_time == grid[k - 1]) {
-          const size_t begin = accepted.times.size();
-          Quat end;
-          if (chain->accept(grid[k - 1], end_value, grid[k], accepted.times, accepted.values, &end)) {
-            accepted.intervals.push_back({grid[k - 1], grid[k], begin});
-            end_time = grid[k];
-            end_value = end;
-            appendKey(grid[k], end, dense);
+          const size_t next = chain->acceptRun(grid, k, &end_value, accepted.times, accepted.values, accepted.intervals, dense);
+          if (next > k) {
+            end_time = grid[next - 1];
             previous_stale = true;
-            continue;
+            k = next;
+            if (k == grid.size()) break;
           }
         }
         if (previous_stale) previous = walk.position(grid[k - 1]);
