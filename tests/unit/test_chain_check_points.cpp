@@ -91,5 +91,59 @@ TEST(ChainIntervals, DeclinesWhatTheGeneralPathMustDecide) {
   EXPECT_TRUE(declines(turningTrack({0, 0.5, 0.75, 1.0}, 1.6), 0.5, 1.0, 1e9));   // two pieces of 92°: too wide
 }
 
+// A run takes the intervals accept() takes, one after another, and stops at the first it
+// declines: the same points, each end as the next key (its sign matched to the last key), and
+// *start at the last end taken.
+TEST(ChainIntervals, AcceptsARunOfIntervalsUpToTheFirstItDeclines) {
+  // Turning slowly, then a corner of 0.1 rad about another axis at 1.25, where the chord of
+  // (1.0, 1.5] strays by about 0.05 rad.
+  std::vector<double> times;
+  std::vector<Quat> keys;
+  for (int k = 0; k <= 8; ++k) {
+    times.push_back(0.25 * k);
+    const Quat turn = aboutAxis(glm::normalize(Vec3(1, 2, 3)), 0.01 * k);
+    keys.push_back(k <= 5 ? turn : quatMultiply(aboutAxis(Vec3(1, 0, 0), 0.1), turn));
+  }
+  const Track track = slerpTrack(times, keys);
+  const RotationCurve curve(track);
+  const std::vector<double> grid = {0, 0.5, 1.0, 1.5, 2.0};
+
+  ChainIntervals one_by_one(curve, kLimit, 1.0);
+  std::vector<double> expected_times;
+  std::vector<Quat> expected_values, ends;
+  Quat start = curve.keys()[0];
+  for (size_t k = 1; k < grid.size(); ++k) {
+    Quat end;
+    if (!one_by_one.accept(grid[k - 1], start, grid[k], expected_times, expected_values, &end)) break;
+    ends.push_back(end);
+    start = end;
+  }
+  ASSERT_EQ(ends.size(), 2u);  // (1.0, 1.5] is declined
+
+  ChainIntervals chain(curve, kLimit, 1.0);
+  std::vector<double> run_times{-1.0};
+  std::vector<Quat> run_values{Quat(1, 0, 0, 0)};
+  std::vector<AcceptedInterval> intervals;
+  KeySequence dense{{0.0}, {-curve.keys()[0]}};  // the other sign: every end is matched to it
+  Quat run_start = curve.keys()[0];
+  EXPECT_EQ(chain.acceptRun(grid, 1, &run_start, run_times, run_values, intervals, dense), 3u);
+  EXPECT_EQ(std::vector<double>(run_times.begin() + 1, run_times.end()), expected_times);
+  EXPECT_EQ(std::vector<Quat>(run_values.begin() + 1, run_values.end()), expected_values);
+  ASSERT_EQ(intervals.size(), 2u);
+  EXPECT_EQ(intervals[0].t0, 0.0);
+  EXPECT_EQ(intervals[0].t1, 0.5);
+  EXPECT_EQ(intervals[0].begin, 1u);
+  EXPECT_EQ(intervals[1].t0, 0.5);
+  EXPECT_EQ(intervals[1].t1, 1.0);
+  EXPECT_EQ(intervals[1].begin, 2u);  // after the corner at 0.25
+  EXPECT_EQ(dense.times, (std::vector<double>{0.0, 0.5, 1.0}));
+  EXPECT_EQ(dense.values, (std::vector<Quat>{-curve.keys()[0], -ends[0], -ends[1]}));
+  EXPECT_EQ(run_start, ends[1]);
+  // From the declined interval, nothing is taken.
+  EXPECT_EQ(chain.acceptRun(grid, 3, &run_start, run_times, run_values, intervals, dense), 3u);
+  EXPECT_EQ(intervals.size(), 2u);
+  EXPECT_EQ(dense.times.size(), 3u);
+}
+
 }  // namespace
 }  // namespace rotkey
