@@ -127,6 +127,15 @@ TEST(Chord, WhereAnArcNeedsNoMiddleCheckItsEndsBoundItsInside) {
   EXPECT_GT(bounded, 500);
 }
 
+// Ends a and b of a random chord |a − b| = length apart (b a turn of a about a random axis).
+std::pair<Quat, Quat> randomChord(std::mt19937& random, double length) {
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const Quat a = test::aboutAxis(glm::normalize(Vec3(unit(random), unit(random), unit(random)) + Vec3(0, 0, 1e-3)), 3 * unit(random));
+  const Vec3 axis = glm::normalize(Vec3(unit(random), unit(random), unit(random)) + Vec3(1e-3, 0, 0));
+  // |a − b| = 2·sin(θ/4) for a rotation by θ.
+  return {a, quatMultiply(a, test::aboutAxis(axis, 4 * std::asin(length / 2)))};
+}
+
 // The line between a chord's ends strays from its great circle by at most ChordLine's
 // curvature term, which is tight (within 1%) for the longest chords it takes: a smaller
 // constant would not bound them. A point beyond the line, on the side away from the circle, is
@@ -136,11 +145,7 @@ TEST(ChordLine, BoundsTheDistanceFromSlerpUpToItsLongestChord) {
   std::uniform_real_distribution<double> unit(-1, 1);
   double tightest = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    const double chord_length = trial == 0 ? 0.9999 * ChordLine::kMaxChord : ChordLine::kMaxChord * std::fabs(unit(random));
-    const Quat a = test::aboutAxis(glm::normalize(Vec3(unit(random), unit(random), unit(random)) + Vec3(0, 0, 1e-3)), 3 * unit(random));
-    const Vec3 axis = glm::normalize(Vec3(unit(random), unit(random), unit(random)) + Vec3(1e-3, 0, 0));
-    // |a − b| = 2·sin(θ/4) for a rotation by θ.
-    const Quat b = quatMultiply(a, test::aboutAxis(axis, 4 * std::asin(chord_length / 2)));
+    const auto [a, b] = randomChord(random, trial == 0 ? 0.9999 * ChordLine::kMaxChord : ChordLine::kMaxChord * std::fabs(unit(random)));
     const ChordLine line(a, b, 1.0, 1.5);
     ASSERT_TRUE(line.usable()) << trial;
     const Chord chord(a, b, 1.0, 1.5);
@@ -171,10 +176,7 @@ TEST(ChordParabola, BoundsTheDistanceFromSlerpUpToItsLongestChord) {
   std::uniform_real_distribution<double> unit(-1, 1);
   double tightest = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    const double chord_length = trial == 0 ? 0.9999 * ChordParabola::kMaxChord : ChordParabola::kMaxChord * std::fabs(unit(random));
-    const Quat a = test::aboutAxis(glm::normalize(Vec3(unit(random), unit(random), unit(random)) + Vec3(0, 0, 1e-3)), 3 * unit(random));
-    const Vec3 axis = glm::normalize(Vec3(unit(random), unit(random), unit(random)) + Vec3(1e-3, 0, 0));
-    const Quat b = quatMultiply(a, test::aboutAxis(axis, 4 * std::asin(chord_length / 2)));
+    const auto [a, b] = randomChord(random, trial == 0 ? 0.9999 * ChordParabola::kMaxChord : ChordParabola::kMaxChord * std::fabs(unit(random)));
     const ChordParabola parabola(a, b, 1.0, 1.5);
     ASSERT_TRUE(parabola.usable()) << trial;
     EXPECT_NEAR(parabola.bound(), 0.0084 * std::pow(quatLength(b - a), 3), 1e-15) << trial;

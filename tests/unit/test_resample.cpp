@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <initializer_list>
+
 #include "rotation_matchers.hpp"
 #include "rotkey/reduce.hpp"
 #include "rotkey/refine.hpp"
@@ -101,6 +104,22 @@ TEST(Reduce, SlerpKeysStayWithinToleranceBetweenCheckPointsToo) {
   }
 }
 
+// `count` keys of `motion` (a function of the key's index) at 60 Hz, with check points at the
+// given fractions of every interval, on the same motion.
+void sampleMotion(const std::function<Quat(double)>& motion, int count, std::initializer_list<double> fractions, KeySequence& keys,
+                  CheckPoints& checks) {
+  for (int k = 0; k < count; ++k) {
+    keys.times.push_back(k / 60.0);
+    keys.values.push_back(motion(k));
+    checks.begin.push_back(checks.times.size());
+    if (k + 1 == count) break;
+    for (const double f : fractions) {
+      checks.times.push_back((k + f) / 60.0);
+      checks.values.push_back(motion(k + f));
+    }
+  }
+}
+
 TEST(Reduce, EveryKeptChordIsWithinToleranceThroughLongHoldsAndSlowDrifts) {
   // A hold of 1500 keys, drifts slow enough that long chords stay within tolerance (where the
   // reduction accepts a chord from the length of the path alone), a slow turn back, and
@@ -114,16 +133,7 @@ TEST(Reduce, EveryKeptChordIsWithinToleranceThroughLongHoldsAndSlowDrifts) {
     const double x = phase == 0 ? 0 : 0.01 * std::sin(k * 2e-3);
     return quatMultiply(aboutAxis(Vec3(0, 0, 1), z), aboutAxis(Vec3(1, 0, 0), x));
   };
-  for (int k = 0; k < 6000; ++k) {
-    keys.times.push_back(k / 60.0);
-    keys.values.push_back(rotation(k));
-    checks.begin.push_back(checks.times.size());
-    if (k + 1 < 6000) {
-      // One check point in the middle of each interval, on the same motion.
-      checks.times.push_back((k + 0.5) / 60.0);
-      checks.values.push_back(rotation(k + 0.5));
-    }
-  }
+  sampleMotion(rotation, 6000, {0.5}, keys, checks);
   const double tolerance = 0.1 * kPi / 180;
   const std::vector<size_t> kept = reduceKeys(keys, checks, tolerance).kept;
   EXPECT_LT(kept.size(), 400u);  // the hold and the drifts take few keys
@@ -166,17 +176,7 @@ TEST(Reduce, ReportsTheErrorOfSlerpThroughTheKeptKeysAtEveryPoint) {
   for (size_t m = 0; m < motions.size(); ++m) {
     KeySequence keys;
     CheckPoints checks;
-    for (int k = 0; k < 1000; ++k) {
-      keys.times.push_back(k / 60.0);
-      keys.values.push_back(motions[m](k));
-      checks.begin.push_back(checks.times.size());
-      if (k + 1 < 1000) {
-        for (double f : {0.25, 0.5}) {
-          checks.times.push_back((k + f) / 60.0);
-          checks.values.push_back(motions[m](k + f));
-        }
-      }
-    }
+    sampleMotion(motions[m], 1000, {0.25, 0.5}, keys, checks);
     const Reduction reduction = reduceKeys(keys, checks, 0.1 * kPi / 180);
     const auto [worst, sum] = playedError(keys, checks, reduction.kept);
     EXPECT_GT(sum, 0.0) << m;
@@ -306,15 +306,7 @@ TEST(Reduce, DecidesEveryChordAsItsPointByPointErrorDoes) {
         const double t = k / 60.0;
         return quatMultiply(aboutAxis(Vec3(0, 0, 1), speed * std::sin(1.3 * t)), aboutAxis(Vec3(1, 0, 0), 0.5 * speed * std::sin(2.9 * t + 1)));
       };
-      for (int k = 0; k < 3000; ++k) {
-        keys.times.push_back(k / 60.0);
-        keys.values.push_back(rotation(k));
-        checks.begin.push_back(checks.times.size());
-        if (k + 1 < 3000) {
-          checks.times.push_back((k + 0.4) / 60.0);
-          checks.values.push_back(rotation(k + 0.4));
-        }
-      }
+      sampleMotion(rotation, 3000, {0.4}, keys, checks);
       const double tolerance = tolerance_deg * kPi / 180;
       for (const bool measure : {false, true}) {
         const std::vector<size_t> kept = reduceKeys(keys, checks, tolerance, measure).kept;
