@@ -48,6 +48,10 @@ class ChainPoints {
   // The turn to q, the end, from a sliver.
   void lastSliver(const Quat& q) { squaredChordTo(q); }
   double turnBound() const { return kPi * std::sqrt(pieces_ * chords_squared_); }
+  // The pieces and slivers walked, and the chords squared of the first and the last.
+  int pieces() const { return pieces_; }
+  double firstChordSquared() const { return first_chord_squared_; }
+  double lastChordSquared() const { return last_chord_squared_; }
   // Whether turnBound() is below `angle` by more than its rounding, without the root.
   bool turnsLessThan(double angle) const { return pieces_ * chords_squared_ < (angle / kPi) * (angle / kPi) * (1 - 1e-12); }
 
@@ -56,7 +60,8 @@ class ChainPoints {
     const Quat difference = *previous_ - next;
     const double chord_squared = quatDot(difference, difference);
     chords_squared_ += chord_squared;
-    ++pieces_;
+    if (pieces_++ == 0) first_chord_squared_ = chord_squared;
+    last_chord_squared_ = chord_squared;
     return chord_squared;
   }
   void moveTo(double t, const Quat& q) {
@@ -71,6 +76,7 @@ class ChainPoints {
   std::vector<Quat>& values_;
   double chords_squared_ = 0;
   int pieces_ = 0;
+  double first_chord_squared_ = 0, last_chord_squared_ = 0;
 };
 
 // A grid interval the tolerance refinement accepted (an output segment), whose check points
@@ -106,7 +112,7 @@ class ChainIntervals {
   // Whether ChordLine's bound puts the chord within the limit at the points from `begin` on (a
   // hair inside it, so that the chord's own rounding could not say otherwise).
   bool lineKeepsWithin(const Quat& start, const Quat& end, double t0, double t1, const std::vector<double>& times, const std::vector<Quat>& values,
-                       size_t begin) const;
+                       size_t begin, const ChainPoints& points) const;
 
   const RotationCurve& curve_;
   double limit_;

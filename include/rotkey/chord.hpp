@@ -81,8 +81,9 @@ class ChordLine {
 
   // b sign-matched to a (a · b ≥ 0), t1 > t0.
   ChordLine(const Quat& a, const Quat& b, double t0, double t1)
-      : start_(a), step_(b - a), t0_(t0), span_(t1 - t0), curvature_(0.504 * quatDot(step_, step_)) {}
-  bool usable() const { return curvature_ <= 0.504 * kMaxChord * kMaxChord; }
+      : start_(a), step_(b - a), t0_(t0), span_(t1 - t0), chord_squared_(quatDot(step_, step_)), curvature_(0.504 * chord_squared_) {}
+  // |a − b| ≤ kMaxChord, which also puts b on a's side (a · b ≥ 0.955).
+  bool usable() const { return chord_squared_ <= kMaxChord * kMaxChord; }
   // Whether |c(u) − q| ≤ distance at time t in [t0, t1] by the bound (when usable()). Squared:
   // no root to wait for.
   bool within(double t, const Quat& q, double distance) const {
@@ -91,11 +92,19 @@ class ChordLine {
     const double room = distance - u * (1 - u) * curvature_;
     return room >= 0 && quatDot(off_line, off_line) <= room * room;
   }
+  // within(t, q, distance) from q's squared distances to a and b alone: by Stewart's theorem
+  // |L(u) − q|² = (1 − u)·|a − q|² + u·|b − q|² − u(1 − u)·|a − b|².
+  bool withinByDistances(double t, double to_start_squared, double to_end_squared, double distance) const {
+    const double u = (t - t0_) / span_, inner = u * (1 - u);
+    const double room = distance - inner * curvature_;
+    return room >= 0 && (1 - u) * to_start_squared + u * to_end_squared - inner * chord_squared_ <= room * room;
+  }
 
  private:
   Quat start_, step_;
   double t0_, span_;
-  double curvature_;  // 0.504·|a − b|²: the bound of |c − L| is u(1 − u) times this
+  double chord_squared_;  // |a − b|²
+  double curvature_;      // 0.504·|a − b|²: the bound of |c − L| is u(1 − u) times this
 };
 
 // The parabola P(u) = a + u·(b − a) + 4u(1 − u)·κ·(a + b), κ = 1/|a + b| − 1/2, through slerp's

@@ -28,7 +28,7 @@ bool ChainIntervals::accept(double t0, const Quat& start, double t1, std::vector
   for (size_t k = after_t0_; k < from_t1; ++k) points.corner(key_times[k], keys[k]);
   points.piece(t1, *end);
   bool within = points.turnsLessThan(kMaxSlerpSegmentRad);
-  if (within && !lineKeepsWithin(start, *end, t0, t1, times, values, begin)) {
+  if (within && !lineKeepsWithin(start, *end, t0, t1, times, values, begin, points)) {
     const Chord chord(start, *end, t0, t1);
     for (size_t c = begin; within && c < times.size(); ++c) within = chordSquared(chord.at(times[c]), values[c]) <= limit_;
   }
@@ -54,10 +54,14 @@ size_t ChainIntervals::acceptRun(const std::vector<double>& grid, size_t k, Quat
 }
 
 bool ChainIntervals::lineKeepsWithin(const Quat& start, const Quat& end, double t0, double t1, const std::vector<double>& times, const std::vector<Quat>& values,
-                                     size_t begin) const {
-  if (quatDot(start, end) < 0) return false;
+                                     size_t begin, const ChainPoints& points) const {
   const ChordLine line(start, end, t0, t1);
   if (!line.usable()) return false;
+  // The common interval, one corner and no middles: the corner's distances from the ends are
+  // the chords of the two pieces.
+  if (points.pieces() == 2 && times.size() == begin + 1) {
+    return line.withinByDistances(times[begin], points.firstChordSquared(), points.lastChordSquared(), line_limit_);
+  }
   for (size_t c = begin; c < times.size(); ++c) {
     if (!line.within(times[c], values[c], line_limit_)) return false;
   }

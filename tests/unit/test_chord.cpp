@@ -162,6 +162,13 @@ TEST(ChordLine, BoundsTheDistanceFromSlerpUpToItsLongestChord) {
       const Quat near = on_circle + Quat(1e-4 * unit(random), 1e-4 * unit(random), 1e-4 * unit(random), 1e-4 * unit(random));
       EXPECT_FALSE(line.within(t, near, quatLength(on_circle - near) * (1 - 1e-12))) << trial << " " << u;
       tightest = std::max(tightest, distance / bound);
+      // From the distances to the ends alone, the same answers a little way from the limit.
+      for (const Quat& q : {beyond, near}) {
+        const double limit = quatLength(on_line - q) + u * (1 - u) * 0.504 * quatDot(b - a, b - a);
+        for (const double scale : {1 - 1e-6, 1 + 1e-6}) {
+          EXPECT_EQ(line.withinByDistances(t, quatDot(a - q, a - q), quatDot(b - q, b - q), limit * scale), scale > 1) << trial << " " << u;
+        }
+      }
     }
   }
   EXPECT_GT(tightest, 0.99);
