@@ -439,17 +439,17 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     std::vector<double> times;
     std::vector<Quat> values;
   } accepted;
+  // A grid key each, and room for the keys of split intervals: growing would copy them all.
+  const size_t dense_capacity = grid.size() + grid.size() / 16;
   if (options.tolerance_rad && !step) {
     // checkPoints' count: a slerp chain's is one per interval and two per key inside one,
     // another curve's at least kMinChecksPerInterval an interval.
     const size_t expected = isSlerpChain(curve) ? grid.size() + 2 * curve.keys().size() : (kMinChecksPerInterval + 1) * grid.size();
     accepted.times.reserve(expected);
     accepted.values.reserve(expected);
-    accepted.intervals.reserve(grid.size());
+    accepted.intervals.reserve(dense_capacity);
   }
   KeySequence dense;
-  // A grid key each, and room for the keys of split intervals: growing would copy them all.
-  const size_t dense_capacity = grid.size() + grid.size() / 16;
   dense.times.reserve(dense_capacity);
   dense.values.reserve(dense_capacity);
   dense.times.push_back(grid[0]);
@@ -562,6 +562,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     all_accepted = accepted.intervals[k].t0 == dense.times[k] && accepted.intervals[k].t1 == dense.times[k + 1];
   }
   if (all_accepted) {
+    checks.begin.reserve(accepted.intervals.size() + 1);
     for (const auto& interval : accepted.intervals) checks.begin.push_back(interval.begin);
     checks.begin.push_back(accepted.times.size());
     checks.times = std::move(accepted.times);
