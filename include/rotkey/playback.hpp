@@ -39,7 +39,12 @@ class RotationCurve {
   RotationCurve(Track&&, Interpolation) = delete;
   Interpolation interpolation() const { return interpolation_; }
   Quat at(double t) const;
-  Quat atSegment(size_t segment, double u) const;
+  Quat atSegment(size_t segment, double u) const {
+    // At a key, inline: grids often fall on keys. Readers normalise every key but CUBICSPLINE
+    // values, which Hermite uses as stored.
+    if ((u == 0.0 || segment + 1 >= keys_.size()) && interpolation_ != Interpolation::kCubicSpline) return keys_[segment];
+    return insideSegment(segment, u);
+  }
   const Track& track() const { return track_; }
   // The keys as played: sign-continuous, except for CUBICSPLINE (components as stored).
   const std::vector<Quat>& keys() const { return keys_; }
@@ -67,6 +72,7 @@ class RotationCurve {
   // whose turn its keys bound, needs none, and no array of them is ever held.
   const KeyControls& bezierControlsOf(size_t k) const;
   double generalTurnBound(size_t k) const;  // segmentTurnBound where it is not inline
+  Quat insideSegment(size_t k, double u) const;  // atSegment where it is not inline
 
   std::vector<Quat> keys_;     // sign-continuous
   std::vector<Quat> squad_controls_;  // s_i

@@ -95,11 +95,8 @@ Quat RotationCurve::at(double t) const {
   return atSegment(p.segment, p.u);
 }
 
-Quat RotationCurve::atSegment(size_t k, double u) const {
-  if (u == 0.0 || k + 1 >= keys_.size()) {
-    // Readers normalise every key but CUBICSPLINE values, which Hermite uses as stored.
-    return interpolation_ == Interpolation::kCubicSpline ? quatNormalize(keys_[k]) : keys_[k];
-  }
+Quat RotationCurve::insideSegment(size_t k, double u) const {
+  if (u == 0.0 || k + 1 >= keys_.size()) return quatNormalize(keys_[k]);  // CUBICSPLINE at a key (see atSegment)
   switch (interpolation_) {
     case Interpolation::kStep: return keys_[k];
     case Interpolation::kSlerp: return slerp(keys_[k], keys_[k + 1], u);

@@ -272,7 +272,12 @@ class GridWalk {
   }
   // The position of the time sampleGrid samples for grid time t, whose own position is `at_t`.
   SegmentPosition samplePosition(double t, SegmentPosition at_t) {
-    const double sampled = snapToKey(keys_, firstFrom(t - keySnapSeconds(t)), t);
+    const double snap = keySnapSeconds(t);
+    // On a key with none other within its snap before it (grids often fall on keys), t samples
+    // itself, as the search below would find.
+    const size_t k = at_t.segment;
+    if (at_t.u == 0 && k < keys_.size() && keys_[k] == t && (k == 0 || keys_[k - 1] < t - snap)) return at_t;
+    const double sampled = snapToKey(keys_, firstFrom(t - snap), t);
     return sampled == t ? at_t : position(sampled);
   }
 

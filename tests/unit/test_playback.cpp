@@ -66,6 +66,15 @@ TEST(Playback, CubicSplineIsHermiteOnComponentsWithTangentsScaledByTheInterval) 
   const double h01 = -2 * u * u * u + 3 * u * u, h11 = u * u * u - u * u;
   const Quat expected = quatNormalize(p0 * h00 + Quat(0, 0, 0, 0.2) * (h10 * dt) + p1 * h01 + Quat(0, 0, 0, 0.1) * (h11 * dt));
   EXPECT_TRUE(sameRotation(curve.at(0.5), expected, 1e-15));
+  // CUBICSPLINE values are used as stored, not unit: at a key, and beyond the last, the curve
+  // is the value normalised.
+  Track scaled = track;
+  for (Quat& q : scaled.rotations) q = q * 2.0;
+  const RotationCurve scaled_curve(scaled);
+  for (const double t : {0.0, 2.0, 3.0}) {
+    EXPECT_NEAR(quatLength(scaled_curve.at(t)), 1.0, 1e-15) << t;
+    EXPECT_TRUE(sameRotation(scaled_curve.at(t), t == 0 ? p0 : p1, 1e-15)) << t;
+  }
 }
 
 TEST(Playback, VectorTracksInterpolateLinearlyAndClamp) {

@@ -6,6 +6,7 @@
 #include <initializer_list>
 
 #include "rotation_matchers.hpp"
+#include "rotkey/key_snap.hpp"
 #include "rotkey/reduce.hpp"
 #include "rotkey/refine.hpp"
 
@@ -257,6 +258,24 @@ TEST(Resample, TheMeasuredErrorOfASmoothCurveIsItsLargestBetweenGridKeys) {
     ASSERT_GT(worst, 0.0) << speed;
     EXPECT_LE(r.report.max_error_rad, worst * (1 + 1e-9)) << speed;
     EXPECT_GE(r.report.max_error_rad, worst * 0.98) << speed;
+  }
+}
+
+TEST(Resample, AGridTimeOnAKeySamplesTheFirstKeyWithinItsSnap) {
+  // Keys at 1 − δ and 1, δ within 1's snap: the grid time 1 is the earlier key's time for the
+  // methods of the general grid loop. (Slerp's chain takes the later one: keys this close are
+  // a jump, and either is a key within the snap.)
+  const double delta = 0.5 * keySnapSeconds(1.0);
+  const std::vector<Quat> keys = {aboutAxis(Vec3(0, 0, 1), 0.0), aboutAxis(Vec3(0, 0, 1), 0.2), aboutAxis(Vec3(0, 0, 1), 0.3),
+                                  aboutAxis(Vec3(0, 0, 1), 0.5)};
+  const Track track = slerpTrack({0.0, 1.0 - delta, 1.0, 2.0}, keys);
+  for (const Method method : {Method::kBezier, Method::kSquad, Method::kNlerp}) {
+    ResampleOptions options;
+    options.method = method;
+    const ResampledTrack r = resampleTrack(track, {0.0, 1.0, 2.0}, options);
+    ASSERT_EQ(r.track.rotations.size(), 3u);
+    EXPECT_TRUE(sameRotation(r.track.rotations[1], keys[1], 1e-12)) << static_cast<int>(method);
+    EXPECT_TRUE(sameRotation(r.track.rotations[2], keys[3], 1e-12)) << static_cast<int>(method);
   }
 }
 
