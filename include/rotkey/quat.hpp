@@ -42,6 +42,8 @@ inline Quat quatNormalize(const Quat& q) {
   const double n = quatLength(q);
   return Quat(q.w / n, q.x / n, q.y / n, q.z / n);
 }
+// q or −q (the same rotation), whichever is on previous's side: sign-continuous keys.
+inline Quat matchSign(const Quat& previous, const Quat& q) { return quatDot(previous, q) < 0 ? -q : q; }
 // The sign of q with w >= 0 (the same rotation); used for canonical forms.
 Quat quatCanonical(const Quat& q);
 

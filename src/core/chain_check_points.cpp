@@ -48,7 +48,7 @@ size_t ChainIntervals::acceptRun(const std::vector<double>& grid, size_t k, Quat
     intervals.push_back({grid[k - 1], grid[k], begin});
     *start = end;
     keys.times.push_back(grid[k]);
-    keys.values.push_back(quatDot(keys.values.back(), end) < 0 ? -end : end);
+    keys.values.push_back(matchSign(keys.values.back(), end));
   }
   return k;
 }

@@ -243,8 +243,6 @@ double checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, co
   return points.turnBound();
 }
 
-Quat matchSign(const Quat& previous, const Quat& q) { return quatDot(previous, q) < 0 ? -q : q; }
-
 // A time within keySnapSeconds of an input key is that key's time. `first` is the index of the
 // first key at or after t − keySnapSeconds(t), however the caller found it.
 double snapToKey(const std::vector<double>& keys, size_t first, double t) {
