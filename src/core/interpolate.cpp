@@ -54,16 +54,22 @@ SignReport makeSignsContinuousReporting(std::vector<Quat>& keys) {
   SignReport report;
   const size_t n = keys.size();
   report.first_half_turn = n;
+  if (n == 0) return report;
   Quat* q = keys.data();
-  bool previous_negated = false;
+  // Each dot product is of the keys as given: key k is negated when key k − 1 was negated
+  // xor their dot product is negative (a zero one keeps key k as given). So no product waits
+  // on the negation before it, and the loop carries one flag instead of a stored key.
+  Quat given_previous = q[0];
+  bool negated = false;
   for (size_t k = 1; k < n; ++k) {
-    // With key k−1 negated, its dot product as given is exactly −dot (signed zeros included).
-    const double dot = quatDot(q[k - 1], q[k]);
-    report.flips += previous_negated ? dot > 0 : dot < 0;
+    const Quat given = q[k];
+    const double dot = quatDot(given_previous, given);
+    given_previous = given;
+    report.flips += dot < 0;
     if (std::fabs(dot) < kHalfTurnDot && report.first_half_turn == n) report.first_half_turn = k - 1;
-    previous_negated = dot < 0;
-    if (previous_negated) {
-      q[k] = -q[k];
+    negated = negated ? dot > 0 : dot < 0;
+    if (negated) {
+      q[k] = -given;
       ++report.negated;
     }
   }
