@@ -132,12 +132,11 @@ double arcLength(const RotationCurve& curve, double t0, double t1) {
 
 // The sum of the turn bounds of the segments from `first` to `last` (the positions of t0 and t1),
 // or a partial sum once it reaches kMaxSlerpSegmentRad.
-double segmentTurnBounds(const RotationCurve& curve, SegmentPosition first, SegmentPosition last) {
+inline double segmentTurnBounds(const RotationCurve& curve, SegmentPosition first, SegmentPosition last) {
+  // t1 on key k (after t0's segment): segment k is not entered.
+  const size_t end = last.u == 0 && last.segment > first.segment ? last.segment : last.segment + 1;
   double bound = 0;
-  for (size_t k = first.segment; k <= last.segment && bound < kMaxSlerpSegmentRad; ++k) {
-    if (k == last.segment && last.u == 0 && k > first.segment) break;  // t1 is key k: segment k is not entered
-    bound += curve.segmentTurnBound(k);
-  }
+  for (size_t k = first.segment; k < end && bound < kMaxSlerpSegmentRad; ++k) bound += curve.segmentTurnBound(k);
   return bound;
 }
 
@@ -496,7 +495,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     };
     const auto too_far = [&](double t0, double t1) {
       bool wide;
-      return options.tolerance_rad ? needs_split(t0, curve.locate(t0), t1, curve.locate(t1), &wide) : too_wide(t0, t1);
+      return needs_split(t0, curve.locate(t0), t1, curve.locate(t1), &wide);
     };
     if (!options.tolerance_rad && isSlerpChain(curve)) {
       // The common case in one pass; only an interval that may turn too far takes the
@@ -512,15 +511,39 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
           appendKey(grid[k], q, dense);
         }
       }
-    } else {
-      // Every other case in one pass too: the turn bounds of the segments each interval
+    } else if (!options.tolerance_rad) {
+      // Every other curve in one pass too: the turn bounds of the segments each interval
       // overlaps (a bound for any curve, and where turnsTooFar starts for those that are not
       // chains of arcs) and the sample, from one walk over the keys; only an interval the
-      // bound does not clear asks turnsTooFar. With a tolerance, every chord is checked too.
+      // bound does not clear asks turnsTooFar.
+      const std::vector<double>& keys = curve.track().times;
+      GridWalk walk(keys);
+      SegmentPosition previous = walk.position(grid[0]);
+      for (size_t k = 1; k < grid.size(); ++k) {
+        const double t = grid[k];
+        // Grids often fall on keys: a time on an inner key after the last position, with no
+        // other key within its snap before it, is that key's position and samples it, as the
+        // walk would find.
+        size_t j = previous.segment + 1;
+        while (j + 1 < keys.size() && keys[j] < t) ++j;
+        const bool on_key = j + 1 < keys.size() && keys[j] == t && keys[j - 1] < t - keySnapSeconds(t);
+        const SegmentPosition p = on_key ? SegmentPosition{j, 0.0} : walk.position(t);
+        const bool wide = segmentTurnBounds(curve, previous, p) >= kMaxSlerpSegmentRad && too_wide(grid[k - 1], t);
+        previous = p;
+        if (wide) {
+          ++report.segments_split;
+          appendSplit(curve, grid[k - 1], t, dense, 0, options.float32_times, too_wide);
+          continue;
+        }
+        const SegmentPosition sample = on_key ? p : walk.samplePosition(t, p);
+        appendKey(t, curve.atSegment(sample.segment, sample.u), dense);
+      }
+    } else {
+      // With a tolerance the same walk, and every chord is checked too.
       GridWalk walk(curve.track().times);
       SegmentPosition previous = walk.position(grid[0]);
       std::optional<ChainIntervals> chain;
-      if (options.tolerance_rad && isSlerpChain(curve)) chain.emplace(curve, limit, unchecked_arc_squared);
+      if (isSlerpChain(curve)) chain.emplace(curve, limit, unchecked_arc_squared);
       bool previous_stale = false;  // after an interval ChainIntervals accepted
       for (size_t k = 1; k < grid.size(); ++k) {
         // The start is where the last interval ended, as needs_split() would take it.
@@ -536,12 +559,8 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
         if (previous_stale) previous = walk.position(grid[k - 1]);
         previous_stale = false;
         const SegmentPosition p = walk.position(grid[k]);
-        bool wide, split;
-        if (options.tolerance_rad) {
-          split = needs_split(grid[k - 1], previous, grid[k], p, &wide);
-        } else {
-          split = wide = segmentTurnBounds(curve, previous, p) >= kMaxSlerpSegmentRad && too_wide(grid[k - 1], grid[k]);
-        }
+        bool wide;
+        const bool split = needs_split(grid[k - 1], previous, grid[k], p, &wide);
         if (wide) ++report.segments_split;
         previous = p;
         if (!split) {
