@@ -28,7 +28,12 @@ struct SignReport {
   int flips = 0;
   size_t first_half_turn = 0;  // the first key of that pair; keys.size() when there is none
   int negated = 0;             // what makeSignsContinuous negated (0 from signReport)
+  // The segments k whose keys' |dot| is below kNarrowSegmentDot, in order: with signs made
+  // continuous, every other segment turns less than 10°. Real motion has few wide ones, so a
+  // walk over the segments can bound their turn without a look at each.
+  std::vector<size_t> wide_segments;
 };
+constexpr double kNarrowSegmentDot = 0.99619469809174553;  // cos 5°, the half-angle of 10°
 SignReport signReport(const std::vector<Quat>& keys);
 // makeSignsContinuous, reporting the keys as they were given, in the same pass.
 SignReport makeSignsContinuousReporting(std::vector<Quat>& keys);

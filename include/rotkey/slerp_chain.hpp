@@ -1,7 +1,7 @@
 // A chain of slerp segments through sign-continuous keys, sampled at increasing times in one
 // pass: the hot loop of resampling, where most grid times fall in the segment of the last one
-// or the next. A segment costs one dot product and a square root (for the turn bound), a
-// sample the series of slerpWeights; the results agree with slerp() to rounding.
+// or the next. Moving past a key costs a comparison, a sample between keys one dot product
+// for its segment and the series of slerpWeights; the results agree with slerp() to rounding.
 #pragma once
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "rotkey/interpolate.hpp"
 #include "rotkey/key_snap.hpp"
 #include "rotkey/quat.hpp"
 
@@ -18,57 +19,68 @@ class SlerpChain {
  public:
   // keys sign-continuous (neighbour dot products >= 0), times strictly increasing, same size
   // >= 1; both must outlive the chain. A time within keySnapSeconds of a key is that key's.
-  SlerpChain(const std::vector<double>& times, const std::vector<Quat>& keys);
+  // `wide_segments`, if given, are the segments whose keys' dot product is below
+  // kNarrowSegmentDot, in order (SignReport's; it must outlive the chain too): every other
+  // one turns less than 10°, so mayTurn() need not look at them one by one.
+  SlerpChain(const std::vector<double>& times, const std::vector<Quat>& keys, const std::vector<size_t>* wide_segments = nullptr);
 
   // The chain at t, for t not below the previous call's (outside the keys: the end keys).
   // Inline: it is the loop body of every slerp resample.
   Quat at(double t) {
     const size_t last = keys_.size() - 1;
+    const double* times = times_.data();
+    previous_segment_ = segment_;
+    previous_u_ = u_;
     // Move to the segment holding t; a time that snaps to the next key belongs to it.
     const double snap = keySnapSeconds(t);
-    while (segment_ < last && t >= times_[segment_ + 1] - snap) {
-      start_bound_ += kPi * sine_;
-      enter(segment_ + 1);
-    }
+    size_t segment = segment_;
+    while (segment < last && t >= times[segment + 1] - snap) ++segment;
     double u = 0;
-    if (segment_ < last && t - times_[segment_] > snap) u = (t - times_[segment_]) / (times_[segment_ + 1] - times_[segment_]);
-
-    const double bound = start_bound_ + u * kPi * sine_;
-    turn_bound_ = started_ ? bound - previous_bound_ : 0;
-    previous_bound_ = bound;
-    started_ = true;
-
-    if (u == 0) return keys_[segment_];
-    return between(u);
+    if (segment < last && t - times[segment] > snap) u = (t - times[segment]) / (times[segment + 1] - times[segment]);
+    segment_ = segment;
+    u_ = u;
+    if (!started_) {  // no turn before the first time
+      previous_segment_ = segment;
+      previous_u_ = u;
+      started_ = true;
+    }
+    if (u == 0) return keys_[segment];
+    return between();
   }
+
   // An upper bound of the angle the chain turns between the previous call's time and the
   // last one's (0 after the first call): each segment's angle θ = 2φ, φ its half-angle, is
   // bounded by π·sin φ, which is within 24% of θ up to 90° and costs no arctangent.
-  double turnBound() const { return turn_bound_; }
+  double turnBound() const;
+  // Whether that turn may reach `angle` (false: it does not), mostly without turnBound():
+  // between the two times, segments none of which is wide turn less than 10° each.
+  bool mayTurn(double angle) {
+    if (wide_segments_ != nullptr) {
+      const std::vector<size_t>& wide = *wide_segments_;
+      while (next_wide_ < wide.size() && wide[next_wide_] < previous_segment_) ++next_wide_;
+      const bool none_wide = next_wide_ == wide.size() || wide[next_wide_] > segment_;
+      if (none_wide && static_cast<double>(segment_ - previous_segment_ + 1) * kNarrowSegmentBound < angle) return false;
+    }
+    return turnBound() >= angle;
+  }
 
  private:
-  void enter(size_t segment) {
-    segment_ = segment;
-    if (segment + 1 >= keys_.size()) {
-      cos_ = 1;
-      sine_ = 0;
-      return;
-    }
-    // For unit keys a⁻¹b = [a·b, v] with |v|² = 1 − (a·b)²: its half-angle without the product.
-    cos_ = std::min(1.0, quatDot(keys_[segment], keys_[segment + 1]));
-    sine_ = std::sqrt((1 - cos_) * (1 + cos_));
-  }
-  // The chain at u in (0, 1) of the current segment.
-  Quat between(double u) const;
+  // The chain at u_ in (0, 1) of the current segment.
+  Quat between();
+
+  // turnBound()'s bound of a segment that is not wide, with room for its rounding.
+  static const double kNarrowSegmentBound;
 
   const std::vector<double>& times_;
   const std::vector<Quat>& keys_;
+  const std::vector<size_t>* wide_segments_;
+  size_t next_wide_ = 0;  // the first wide segment not before previous_segment_
   size_t segment_ = 0;
-  double cos_ = 1;         // keys[segment] · keys[segment + 1]: cos of the half-angle between them
-  double sine_ = 0;        // sin of that half-angle
-  double start_bound_ = 0; // bound of the chain's angle from key 0 to key segment_
-  double previous_bound_ = 0;
-  double turn_bound_ = 0;
+  double u_ = 0;
+  size_t previous_segment_ = 0;  // where the previous call's time was
+  double previous_u_ = 0;
+  size_t cos_segment_ = static_cast<size_t>(-1);  // the segment cos_ is of
+  double cos_ = 1;
   bool started_ = false;
 };
 

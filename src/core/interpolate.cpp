@@ -36,17 +36,26 @@ namespace {
 // |dot| below sin(0.5e-6): 2·acos|dot| > π − 1e-6 without the arccosine.
 const double kHalfTurnDot = std::sin(0.5e-6);
 
+// What SignReport notes of a pair of neighbouring keys, k and k + 1, given their dot product:
+// rare, so the loops below keep their counts in registers and call this only then.
+void noteWidePair(double dot, size_t k, size_t n, SignReport& report) {
+  report.wide_segments.push_back(k);
+  if (std::fabs(dot) < kHalfTurnDot && report.first_half_turn == n) report.first_half_turn = k;
+}
+
 }  // namespace
 
 SignReport signReport(const std::vector<Quat>& keys) {
   SignReport report;
   const size_t n = keys.size();
   report.first_half_turn = n;
+  int flips = 0;
   for (size_t k = 1; k < n; ++k) {
     const double dot = quatDot(keys[k - 1], keys[k]);
-    report.flips += dot < 0;
-    if (std::fabs(dot) < kHalfTurnDot && report.first_half_turn == n) report.first_half_turn = k - 1;
+    flips += dot < 0;
+    if (std::fabs(dot) < kNarrowSegmentDot) noteWidePair(dot, k - 1, n, report);
   }
+  report.flips = flips;
   return report;
 }
 
@@ -61,18 +70,34 @@ SignReport makeSignsContinuousReporting(std::vector<Quat>& keys) {
   // on the negation before it, and the loop carries one flag instead of a stored key.
   Quat given_previous = q[0];
   bool negated = false;
-  for (size_t k = 1; k < n; ++k) {
-    const Quat given = q[k];
-    const double dot = quatDot(given_previous, given);
+  int flips = 0, negated_count = 0;
+  const auto take = [&](size_t k, const Quat& given, double dot) {
     given_previous = given;
-    report.flips += dot < 0;
-    if (std::fabs(dot) < kHalfTurnDot && report.first_half_turn == n) report.first_half_turn = k - 1;
+    flips += dot < 0;
     negated = negated ? dot > 0 : dot < 0;
     if (negated) {
       q[k] = -given;
-      ++report.negated;
+      ++negated_count;
     }
+  };
+  size_t k = 1;
+  while (k < n) {
+    // Narrow pairs in a loop of their own: a call in it would keep its values in memory.
+    for (; k < n; ++k) {
+      const Quat given = q[k];
+      const double dot = quatDot(given_previous, given);
+      if (std::fabs(dot) < kNarrowSegmentDot) break;
+      take(k, given, dot);
+    }
+    if (k == n) break;
+    const Quat given = q[k];
+    const double dot = quatDot(given_previous, given);
+    noteWidePair(dot, k - 1, n, report);
+    take(k, given, dot);
+    ++k;
   }
+  report.flips = flips;
+  report.negated = negated_count;
   return report;
 }
 

@@ -500,11 +500,11 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     if (!options.tolerance_rad && isSlerpChain(curve)) {
       // The common case in one pass; only an interval that may turn too far takes the
       // general path.
-      SlerpChain chain(curve.track().times, curve.keys());
+      SlerpChain chain(curve.track().times, curve.keys(), &curve.signReport().wide_segments);
       chain.at(grid[0]);
       for (size_t k = 1; k < grid.size(); ++k) {
         const Quat q = chain.at(grid[k]);
-        if (chain.turnBound() >= kMaxSlerpSegmentRad && too_wide(grid[k - 1], grid[k])) {
+        if (chain.mayTurn(kMaxSlerpSegmentRad) && too_wide(grid[k - 1], grid[k])) {
           ++report.segments_split;
           appendSplit(curve, grid[k - 1], grid[k], dense, 0, options.float32_times, too_wide);
         } else {

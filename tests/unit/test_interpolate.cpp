@@ -103,6 +103,15 @@ TEST(Signs, FixingReportsTheKeysAsGiven) {
   EXPECT_GT(given.flips, 50);
   EXPECT_EQ(fixing.negated, makeSignsContinuous(keys));
   EXPECT_EQ(keys, fixed);
+  // The wide pairs, more than 10° apart, in order, from both passes.
+  std::vector<size_t> wide;
+  for (size_t k = 0; k + 1 < keys.size(); ++k) {
+    if (std::fabs(quatDot(keys[k], keys[k + 1])) < std::cos(kPi / 36)) wide.push_back(k);
+  }
+  EXPECT_GT(wide.size(), 3u);
+  EXPECT_LT(wide.size(), keys.size() - 10);
+  EXPECT_EQ(given.wide_segments, wide);
+  EXPECT_EQ(fixing.wide_segments, wide);
 }
 
 TEST(Bezier, UniformKeysMatchTheLectureConstruction) {

@@ -11,6 +11,7 @@
 namespace rotkey {
 namespace {
 
+using test::aboutAxis;
 using test::randomRotations;
 
 // Sign-continuous keys up to about 170° apart, some repeated (a hold).
@@ -75,6 +76,45 @@ TEST(SlerpChain, BoundsTheTurnBetweenSamplesFromAbove) {
     EXPECT_GE(chain.turnBound(), exact - 1e-12) << "t = " << t;
     EXPECT_LE(chain.turnBound(), exact * kPi / 2 + 1e-12) << "t = " << t;  // π·sin(θ/2) ≤ πθ/2
     previous_t = t;
+  }
+}
+
+TEST(SlerpChain, MayTurnAnAngleWhenItsTurnBoundReachesIt) {
+  // Keys a few degrees apart, most just under 10° (as wide as a narrow segment is), with a
+  // few jumps (wide segments), sampled at steps that cross none, one or several keys, and
+  // from keys to just before keys: the list of wide segments only spares looking at the
+  // others, whose bound must be as tight as the narrowest cosine allows.
+  std::vector<Quat> keys = {identityQuat()};
+  std::mt19937 engine(12);
+  std::uniform_real_distribution<double> angle(0.005, 0.17);
+  for (size_t k = 1; k < 60; ++k) {
+    const double step = k % 13 == 5 ? 2.5 : k % 4 == 0 ? angle(engine) : 0.1742;
+    const Vec3 axis = glm::normalize(Vec3(std::sin(0.3 * k), std::cos(0.7 * k), 0.5));
+    keys.push_back(quatMultiply(aboutAxis(axis, step), keys.back()));
+  }
+  makeSignsContinuous(keys);
+  const SignReport signs = signReport(keys);
+  ASSERT_GE(signs.wide_segments.size(), 4u);
+  std::vector<double> times;
+  for (size_t k = 0; k < keys.size(); ++k) times.push_back(0.1 * k);
+  std::vector<double> uneven, key_to_key;
+  for (double t = 0.03; t < 6.5; t += 0.017 * (1 + static_cast<int>(t * 7) % 9)) uneven.push_back(t);
+  for (size_t k = 0; k + 3 < times.size(); k += 3) key_to_key.insert(key_to_key.end(), {times[k], times[k + 3] - 1e-6});
+  for (const std::vector<double>* samples : {&uneven, &key_to_key}) {
+    for (double threshold : {0.2, 0.5, 0.8, 1.0, 3.0}) {
+      SlerpChain chain(times, keys, &signs.wide_segments);
+      chain.at(0);
+      int reached = 0;
+      for (double t : *samples) {
+        chain.at(t);
+        const bool reaches = chain.turnBound() >= threshold;
+        EXPECT_EQ(chain.mayTurn(threshold), reaches) << "t = " << t << ", threshold " << threshold;
+        reached += reaches;
+      }
+      if (threshold < 3) {
+        EXPECT_GT(reached, 0) << threshold;
+      }
+    }
   }
 }
 
