@@ -34,6 +34,8 @@ struct SignReport {
   std::vector<size_t> wide_segments;
 };
 constexpr double kNarrowSegmentDot = 0.99619469809174553;  // cos 5°, the half-angle of 10°
+// What angularDistanceUpperBound gives such a pair at most: π·sin 5° (before rounding).
+constexpr double kNarrowSegmentTurnBound = kPi * 0.08715574274765817;
 SignReport signReport(const std::vector<Quat>& keys);
 // makeSignsContinuous, reporting the keys as they were given, in the same pass.
 SignReport makeSignsContinuousReporting(std::vector<Quat>& keys);
@@ -72,6 +74,13 @@ KeyControls bezierKeyControls(const std::vector<double>& times, const std::vecto
 // convex and Bisect's points within a quarter turn of each other, so where a max reaches 90°
 // there is no such bound: +inf. keys.size() − 1 entries (none for fewer than two keys).
 std::vector<double> bezierTurnBoundsFromKeys(const std::vector<double>& times, const std::vector<Quat>& keys);
+// The same bounds of segments [begin, end) only (end at most keys.size() − 1), with the same
+// values, into `bounds`: for a curve that needs a few of them.
+void bezierTurnBoundsOf(const std::vector<double>& times, const std::vector<Quat>& keys, size_t begin, size_t end, std::vector<double>& bounds);
+// A Bézier segment's bound when it and its neighbours are narrow (their keys less than 10°
+// apart, see SignReport) and its interval is at most twice either neighbour's: with θ_j ≤ π·sin 5°
+// and the ratios ≤ 2, θ_k + 2α + 2β ≤ (1 + 8/3)·π·sin 5°, about 1.004 rad.
+constexpr double kNarrowBezierSegmentBound = (1 + 8.0 / 3) * kNarrowSegmentTurnBound;
 // de Casteljau with slerp on (p0, p1, p2, p3), u in [0, 1].
 Quat bezierPoint(const Quat& p0, const Quat& p1, const Quat& p2, const Quat& p3, double u);
 

@@ -54,9 +54,16 @@ class RotationCurve {
   double segmentTurnBound(size_t k) const {
     // Inline for Bézier curves whose keys bound the segment, as good as all of them: resampling
     // asks once or twice a sample.
-    if (k < bezier_turn_bounds_.size() && bezier_turn_bounds_[k] < std::numeric_limits<double>::infinity()) return bezier_turn_bounds_[k];
+    const size_t i = k - bezier_bounds_begin_;  // past the end when k is before it
+    if (i < bezier_turn_bounds_.size() && bezier_turn_bounds_[i] < std::numeric_limits<double>::infinity()) return bezier_turn_bounds_[i];
     return generalTurnBound(k);
   }
+  // Whether segments [first, end) turn less than `angle` in all, known from the keys' widths
+  // (SignReport's wide segments) without bounding each one: an nlerp segment of narrow keys
+  // turns less than 10°, and a Bézier one less than kNarrowBezierSegmentBound where its
+  // neighbours are narrow too and its interval is at most twice theirs. False when that does
+  // not show it (segmentTurnBound may), and for other curves.
+  bool narrowSegmentsTurnLess(size_t first, size_t end, double angle) const;
   // locate(track().times, t), quick when t moves forward from one call to the next.
   SegmentPosition locate(double t) const { return rotkey::locate(track_.times, t, &locate_hint_); }
   // How many keys had to be negated to make signs continuous.
@@ -76,7 +83,11 @@ class RotationCurve {
 
   std::vector<Quat> keys_;     // sign-continuous
   std::vector<Quat> squad_controls_;  // s_i
-  std::vector<double> bezier_turn_bounds_;  // bezierTurnBoundsFromKeys
+  // bezierTurnBoundsFromKeys of the segment last asked for that had none and a few after it,
+  // from segment bezier_bounds_begin_ on: resampling at the keys asks for few, or none.
+  mutable std::vector<double> bezier_turn_bounds_;
+  mutable size_t bezier_bounds_begin_ = 0;
+  mutable size_t next_wide_ = 0;  // narrowSegmentsTurnLess's place in signs_.wide_segments
   struct CachedControls {
     size_t key = static_cast<size_t>(-1);
     KeyControls controls;

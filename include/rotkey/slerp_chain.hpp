@@ -59,7 +59,7 @@ class SlerpChain {
       const std::vector<size_t>& wide = *wide_segments_;
       while (next_wide_ < wide.size() && wide[next_wide_] < previous_segment_) ++next_wide_;
       const bool none_wide = next_wide_ == wide.size() || wide[next_wide_] > segment_;
-      if (none_wide && static_cast<double>(segment_ - previous_segment_ + 1) * kNarrowSegmentBound < angle) return false;
+      if (none_wide && static_cast<double>(segment_ - previous_segment_ + 1) * kNarrowSegmentTurnBound * (1 + 1e-9) < angle) return false;
     }
     return turnBound() >= angle;
   }
@@ -67,9 +67,6 @@ class SlerpChain {
  private:
   // The chain at u_ in (0, 1) of the current segment.
   Quat between();
-
-  // turnBound()'s bound of a segment that is not wide, with room for its rounding.
-  static const double kNarrowSegmentBound;
 
   const std::vector<double>& times_;
   const std::vector<Quat>& keys_;

@@ -126,19 +126,26 @@ KeyControls bezierKeyControls(const std::vector<double>& times, const std::vecto
 }
 
 std::vector<double> bezierTurnBoundsFromKeys(const std::vector<double>& times, const std::vector<Quat>& keys) {
+  std::vector<double> bounds;
+  if (keys.size() >= 2) bezierTurnBoundsOf(times, keys, 0, keys.size() - 1, bounds);
+  return bounds;
+}
+
+void bezierTurnBoundsOf(const std::vector<double>& times, const std::vector<Quat>& keys, size_t begin, size_t end, std::vector<double>& bounds) {
   const size_t n = keys.size();
-  if (n < 2) return {};
+  bounds.clear();
+  if (n < 2 || begin >= end) return;
+  bounds.reserve(end - begin);
+  size_t k = begin;
   // A quarter turn of rotation is an eighth of the 4-D circle: Bisect's points are then less
   // than a quarter circle apart, so it takes them as they are, between them. The margin
   // covers rounding in the keys' own slerps.
   constexpr double kMaxReach = kPi / 2 * (1 - 1e-9);
-  std::vector<double> bounds;
-  bounds.reserve(n - 1);
   // θ_j/h_j, the keys' turn rate over segment j, for j = k−1, k, k+1 as k goes: then
   // θ_{k−1}·h_k/h_{k−1} is h_k times the rate before, with one division a segment.
   const auto rate = [&](size_t j) { return angularDistanceUpperBound(keys[j], keys[j + 1]) / (times[j + 1] - times[j]); };
-  double before = 0, current = rate(0), after = 0;
-  for (size_t k = 0; k + 1 < n; ++k) {
+  double before = k > 0 ? rate(k - 1) : 0, current = rate(k), after = 0;
+  for (; k < end; ++k) {
     after = k + 2 < n ? rate(k + 1) : 0;
     const double h = times[k + 1] - times[k];
     const double out_reach = h * std::max(current, before);  // 3α: the farther of Double's and Bisect's second point from q_k
@@ -148,7 +155,6 @@ std::vector<double> bezierTurnBoundsFromKeys(const std::vector<double>& times, c
     before = current;
     current = after;
   }
-  return bounds;
 }
 
 Quat bezierPoint(const Quat& p0, const Quat& p1, const Quat& p2, const Quat& p3, double u) {

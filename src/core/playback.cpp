@@ -58,9 +58,7 @@ RotationCurve::RotationCurve(const Track& track, Interpolation interpolation, st
     return;
   }
   signs_ = makeSignsContinuousReporting(keys_);
-  if (interpolation == Interpolation::kBezier) {
-    bezier_turn_bounds_ = bezierTurnBoundsFromKeys(track.times, keys_);
-  } else if (interpolation == Interpolation::kSquad) {
+  if (interpolation == Interpolation::kSquad) {
     squad_controls_ = squadControls(keys_);
   }
 }
@@ -81,13 +79,42 @@ double RotationCurve::generalTurnBound(size_t k) const {
     case Interpolation::kSlerp:
     case Interpolation::kNlerp: return angularDistanceUpperBound(keys_[k], keys_[k + 1]);
     case Interpolation::kBezier: {
-      if (bezier_turn_bounds_[k] < std::numeric_limits<double>::infinity()) return bezier_turn_bounds_[k];
+      if (k - bezier_bounds_begin_ >= bezier_turn_bounds_.size()) {
+        // The segments ahead too (resampling moves forward), for the two neighbour rates
+        // each window computes again.
+        constexpr size_t kAhead = 64;
+        bezierTurnBoundsOf(track_.times, keys_, k, std::min(keys_.size() - 1, k + kAhead), bezier_turn_bounds_);
+        bezier_bounds_begin_ = k;
+      }
+      const double keys_bound = bezier_turn_bounds_[k - bezier_bounds_begin_];
+      if (keys_bound < std::numeric_limits<double>::infinity()) return keys_bound;
       const Quat& a = bezierControlsOf(k).a;
       const Quat& b = bezierControlsOf(k + 1).b;
       return angularDistanceUpperBound(keys_[k], a) + angularDistanceUpperBound(a, b) + angularDistanceUpperBound(b, keys_[k + 1]);
     }
     default: return std::numeric_limits<double>::infinity();
   }
+}
+
+bool RotationCurve::narrowSegmentsTurnLess(size_t first, size_t end, double angle) const {
+  const bool bezier = interpolation_ == Interpolation::kBezier;
+  if ((!bezier && interpolation_ != Interpolation::kNlerp) || end <= first) return false;
+  // Bézier bounds take the neighbours' turns too.
+  const size_t from = bezier && first > 0 ? first - 1 : first, to = bezier ? end : end - 1;
+  const std::vector<size_t>& wide = signs_.wide_segments;
+  while (next_wide_ > 0 && wide[next_wide_ - 1] >= from) --next_wide_;
+  while (next_wide_ < wide.size() && wide[next_wide_] < from) ++next_wide_;
+  if (next_wide_ < wide.size() && wide[next_wide_] <= to) return false;
+  const double each = bezier ? kNarrowBezierSegmentBound : kNarrowSegmentTurnBound;
+  if (!(static_cast<double>(end - first) * each * (1 + 1e-9) < angle)) return false;  // with room for rounding
+  if (!bezier) return true;
+  const std::vector<double>& times = track_.times;
+  const size_t n = times.size();
+  for (size_t k = first; k < end; ++k) {
+    const double h = times[k + 1] - times[k];
+    if ((k > 0 && !(h <= 2 * (times[k] - times[k - 1]))) || (k + 2 < n && !(h <= 2 * (times[k + 2] - times[k + 1])))) return false;
+  }
+  return true;
 }
 
 Quat RotationCurve::at(double t) const {

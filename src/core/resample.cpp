@@ -132,12 +132,23 @@ double arcLength(const RotationCurve& curve, double t0, double t1) {
 
 // The sum of the turn bounds of the segments from `first` to `last` (the positions of t0 and t1),
 // or a partial sum once it reaches kMaxSlerpSegmentRad.
+// The segments from t0's to t1's (their positions), [first, end): t1 on key k, after t0's
+// segment, does not enter segment k.
+inline size_t segmentsEnd(SegmentPosition first, SegmentPosition last) {
+  return last.u == 0 && last.segment > first.segment ? last.segment : last.segment + 1;
+}
+
 inline double segmentTurnBounds(const RotationCurve& curve, SegmentPosition first, SegmentPosition last) {
-  // t1 on key k (after t0's segment): segment k is not entered.
-  const size_t end = last.u == 0 && last.segment > first.segment ? last.segment : last.segment + 1;
+  const size_t end = segmentsEnd(first, last);
   double bound = 0;
   for (size_t k = first.segment; k < end && bound < kMaxSlerpSegmentRad; ++k) bound += curve.segmentTurnBound(k);
   return bound;
+}
+
+// Whether those segments turn less than kMaxSlerpSegmentRad, known from their keys' widths
+// alone (RotationCurve::narrowSegmentsTurnLess): most intervals, without a bound each.
+inline bool narrowTurnsLess(const RotationCurve& curve, SegmentPosition first, SegmentPosition last) {
+  return curve.narrowSegmentsTurnLess(first.segment, segmentsEnd(first, last), kMaxSlerpSegmentRad);
 }
 
 // Whether the curve turns kMaxSlerpSegmentRad or more within (t0, t1). Cheap bounds first:
@@ -528,7 +539,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
         while (j + 1 < keys.size() && keys[j] < t) ++j;
         const bool on_key = j + 1 < keys.size() && keys[j] == t && keys[j - 1] < t - keySnapSeconds(t);
         const SegmentPosition p = on_key ? SegmentPosition{j, 0.0} : walk.position(t);
-        const bool wide = segmentTurnBounds(curve, previous, p) >= kMaxSlerpSegmentRad && too_wide(grid[k - 1], t);
+        const bool wide = !narrowTurnsLess(curve, previous, p) && segmentTurnBounds(curve, previous, p) >= kMaxSlerpSegmentRad && too_wide(grid[k - 1], t);
         previous = p;
         if (wide) {
           ++report.segments_split;

@@ -17,8 +17,6 @@ double halfAngleSine(double dot) {
 
 }  // namespace
 
-const double SlerpChain::kNarrowSegmentBound = kPi * halfAngleSine(kNarrowSegmentDot) * (1 + 1e-9);
-
 SlerpChain::SlerpChain(const std::vector<double>& times, const std::vector<Quat>& keys, const std::vector<size_t>* wide_segments)
     : times_(times), keys_(keys), wide_segments_(wide_segments) {}
 

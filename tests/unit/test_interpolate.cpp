@@ -6,6 +6,7 @@
 
 #include "rotation_matchers.hpp"
 #include "rotkey/playback.hpp"
+#include "rotkey/refine.hpp"
 #include "rotkey/rotation.hpp"
 
 namespace rotkey {
@@ -250,6 +251,80 @@ TEST(Bezier, TheKeysBoundTheTurnOfEverySegmentOrSayTheyCannot) {
   // Both cases were met.
   EXPECT_GT(bounded, 150u);
   EXPECT_GT(unbounded, 150u);
+}
+
+// Keys mostly just under 10° apart (narrow), with jumps (wide), on times mostly 0.1 apart but
+// some 1.9, 3 and 8 times longer: the cases the width test tells apart.
+struct NarrowAndWide {
+  std::vector<double> times;
+  std::vector<Quat> keys;
+};
+NarrowAndWide narrowAndWideKeys() {
+  NarrowAndWide c{{0}, {identityQuat()}};
+  for (size_t k = 1; k < 200; ++k) {
+    const double step = k % 17 == 3 ? 1.5 : k % 5 == 0 ? 0.02 * (k % 7) : 0.174;
+    c.keys.push_back(quatMultiply(aboutAxis(Vec3(std::sin(0.3 * k), std::cos(0.7 * k), 0.5), step), c.keys.back()));
+    c.times.push_back(c.times.back() + (k % 23 == 11 ? 0.8 : k % 19 == 5 ? 0.3 : k % 13 == 7 ? 0.19 : 0.1));
+  }
+  makeSignsContinuous(c.keys);
+  return c;
+}
+
+TEST(Bezier, ACurveBoundsItsSegmentsAsTheKeysDoAllAtOnce) {
+  const NarrowAndWide c = narrowAndWideKeys();
+  const std::vector<double> all = bezierTurnBoundsFromKeys(c.times, c.keys);
+  ASSERT_EQ(all.size(), c.keys.size() - 1);
+  for (const auto& [begin, end] : std::vector<std::pair<size_t, size_t>>{{0, 1}, {0, 199}, {1, 2}, {5, 70}, {198, 199}, {150, 199}}) {
+    std::vector<double> some = {7.0};
+    bezierTurnBoundsOf(c.times, c.keys, begin, end, some);
+    EXPECT_EQ(some, std::vector<double>(all.begin() + static_cast<std::ptrdiff_t>(begin), all.begin() + static_cast<std::ptrdiff_t>(end))) << begin;
+  }
+  // Asked forward, backward and at random, the curve's bound is the keys' (where it is finite).
+  const Track track = rotationTrack(c.times, c.keys, Interpolation::kBezier);
+  const RotationCurve curve(track);
+  std::vector<size_t> order;
+  for (size_t k = 0; k < all.size(); ++k) order.push_back(k);
+  for (size_t k = all.size(); k-- > 0;) order.push_back(k);
+  std::mt19937 engine(7);
+  for (int j = 0; j < 300; ++j) order.push_back(engine() % all.size());
+  size_t finite = 0;
+  for (size_t k : order) {
+    if (std::isinf(all[k])) continue;
+    ++finite;
+    EXPECT_EQ(curve.segmentTurnBound(k), all[k]) << k;
+  }
+  EXPECT_GT(finite, order.size() / 2);
+}
+
+TEST(Bezier, NarrowSegmentsTurnLessOnlyWhereTheirBoundsDo) {
+  const NarrowAndWide c = narrowAndWideKeys();
+  const std::vector<double> bounds = bezierTurnBoundsFromKeys(c.times, c.keys);
+  for (Interpolation interpolation : {Interpolation::kBezier, Interpolation::kNlerp}) {
+    const Track track = rotationTrack(c.times, c.keys, interpolation);
+    const RotationCurve curve(track);
+    size_t shown = 0, not_shown = 0;
+    for (double angle : {kMaxSlerpSegmentRad, 2.0, 1.1, 0.7}) {
+      for (size_t length = 1; length <= 5; ++length) {
+        for (size_t first = 0; first + length < c.keys.size(); ++first) {
+          double sum = 0;
+          for (size_t k = first; k < first + length; ++k) {
+            sum += interpolation == Interpolation::kBezier ? bounds[k] : angularDistanceUpperBound(c.keys[k], c.keys[k + 1]);
+          }
+          if (curve.narrowSegmentsTurnLess(first, first + length, angle)) {
+            ++shown;
+            EXPECT_LT(sum, angle) << "segments " << first << " + " << length;
+          } else {
+            ++not_shown;
+          }
+        }
+      }
+    }
+    EXPECT_GT(shown, 500u);
+    EXPECT_GT(not_shown, 500u);
+  }
+  // Other curves: not known.
+  const Track track = rotationTrack(c.times, c.keys, Interpolation::kSquad);
+  EXPECT_FALSE(RotationCurve(track).narrowSegmentsTurnLess(20, 21, kMaxSlerpSegmentRad));
 }
 
 TEST(Bezier, ACurveComputesControlsAsItNeedsThemInAnyOrder) {
