@@ -130,14 +130,14 @@ double arcLength(const RotationCurve& curve, double t0, double t1) {
   return sampledArcLength(curve, t0, start, t1, samples);
 }
 
-// The sum of the turn bounds of the segments from `first` to `last` (the positions of t0 and t1),
-// or a partial sum once it reaches kMaxSlerpSegmentRad.
 // The segments from t0's to t1's (their positions), [first, end): t1 on key k, after t0's
 // segment, does not enter segment k.
 inline size_t segmentsEnd(SegmentPosition first, SegmentPosition last) {
   return last.u == 0 && last.segment > first.segment ? last.segment : last.segment + 1;
 }
 
+// The sum of the turn bounds of the segments from `first` to `last` (the positions of t0 and t1),
+// or a partial sum once it reaches kMaxSlerpSegmentRad.
 inline double segmentTurnBounds(const RotationCurve& curve, SegmentPosition first, SegmentPosition last) {
   const size_t end = segmentsEnd(first, last);
   double bound = 0;
