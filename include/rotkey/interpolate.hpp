@@ -33,6 +33,20 @@ struct SignReport {
   // walk over the segments can bound their turn without a look at each.
   std::vector<size_t> wide_segments;
 };
+// Whether a list of wide segments (SignReport's, the same one at every call) has one in
+// [from, to]: a place in it, so that questions moving forward along the keys, as walks ask
+// them, pay for each wide segment once.
+class WideSegmentCursor {
+ public:
+  bool anyIn(const std::vector<size_t>& wide, size_t from, size_t to) {
+    while (next_ > 0 && wide[next_ - 1] >= from) --next_;
+    while (next_ < wide.size() && wide[next_] < from) ++next_;
+    return next_ < wide.size() && wide[next_] <= to;
+  }
+
+ private:
+  size_t next_ = 0;  // the first wide segment not before the last `from`
+};
 constexpr double kNarrowSegmentDot = 0.99619469809174553;  // cos 5°, the half-angle of 10°
 // What angularDistanceUpperBound gives such a pair at most: π·sin 5° (before rounding).
 constexpr double kNarrowSegmentTurnBound = kPi * 0.08715574274765817;

@@ -87,7 +87,7 @@ class RotationCurve {
   // from segment bezier_bounds_begin_ on: resampling at the keys asks for few, or none.
   mutable std::vector<double> bezier_turn_bounds_;
   mutable size_t bezier_bounds_begin_ = 0;
-  mutable size_t next_wide_ = 0;  // narrowSegmentsTurnLess's place in signs_.wide_segments
+  mutable WideSegmentCursor wide_cursor_;  // narrowSegmentsTurnLess's, in signs_.wide_segments
   struct CachedControls {
     size_t key = static_cast<size_t>(-1);
     KeyControls controls;

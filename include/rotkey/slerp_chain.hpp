@@ -55,11 +55,9 @@ class SlerpChain {
   // Whether that turn may reach `angle` (false: it does not), mostly without turnBound():
   // between the two times, segments none of which is wide turn less than 10° each.
   bool mayTurn(double angle) {
-    if (wide_segments_ != nullptr) {
-      const std::vector<size_t>& wide = *wide_segments_;
-      while (next_wide_ < wide.size() && wide[next_wide_] < previous_segment_) ++next_wide_;
-      const bool none_wide = next_wide_ == wide.size() || wide[next_wide_] > segment_;
-      if (none_wide && static_cast<double>(segment_ - previous_segment_ + 1) * kNarrowSegmentTurnBound * (1 + 1e-9) < angle) return false;
+    if (wide_segments_ != nullptr && !wide_cursor_.anyIn(*wide_segments_, previous_segment_, segment_) &&
+        static_cast<double>(segment_ - previous_segment_ + 1) * kNarrowSegmentTurnBound * (1 + 1e-9) < angle) {
+      return false;
     }
     return turnBound() >= angle;
   }
@@ -71,7 +69,7 @@ class SlerpChain {
   const std::vector<double>& times_;
   const std::vector<Quat>& keys_;
   const std::vector<size_t>* wide_segments_;
-  size_t next_wide_ = 0;  // the first wide segment not before previous_segment_
+  WideSegmentCursor wide_cursor_;
   size_t segment_ = 0;
   double u_ = 0;
   size_t previous_segment_ = 0;  // where the previous call's time was

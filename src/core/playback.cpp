@@ -101,10 +101,7 @@ bool RotationCurve::narrowSegmentsTurnLess(size_t first, size_t end, double angl
   if ((!bezier && interpolation_ != Interpolation::kNlerp) || end <= first) return false;
   // Bézier bounds take the neighbours' turns too.
   const size_t from = bezier && first > 0 ? first - 1 : first, to = bezier ? end : end - 1;
-  const std::vector<size_t>& wide = signs_.wide_segments;
-  while (next_wide_ > 0 && wide[next_wide_ - 1] >= from) --next_wide_;
-  while (next_wide_ < wide.size() && wide[next_wide_] < from) ++next_wide_;
-  if (next_wide_ < wide.size() && wide[next_wide_] <= to) return false;
+  if (wide_cursor_.anyIn(signs_.wide_segments, from, to)) return false;
   const double each = bezier ? kNarrowBezierSegmentBound : kNarrowSegmentTurnBound;
   if (!(static_cast<double>(end - first) * each * (1 + 1e-9) < angle)) return false;  // with room for rounding
   if (!bezier) return true;
