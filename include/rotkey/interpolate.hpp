@@ -3,6 +3,7 @@
 // the second key is chosen to make the dot product with the first non-negative.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "rotkey/quat.hpp"
@@ -53,6 +54,23 @@ constexpr double kNarrowSegmentTurnBound = kPi * 0.08715574274765817;
 SignReport signReport(const std::vector<Quat>& keys);
 // makeSignsContinuous, reporting the keys as they were given, in the same pass.
 SignReport makeSignsContinuousReporting(std::vector<Quat>& keys);
+// The same over keys that come a block at a time, such as a reader's while they are still in
+// cache: makeContinuous() each block in order, then report(). Keys and report are those of one
+// makeSignsContinuousReporting of them all.
+class ContinuousSigns {
+ public:
+  explicit ContinuousSigns(size_t count);  // how many keys there are in all
+  // The next `count` keys, as given, made continuous in place.
+  void makeContinuous(Quat* keys, size_t count);
+  SignReport report() && { return std::move(report_); }
+
+ private:
+  size_t count_;
+  size_t done_ = 0;        // keys made continuous so far
+  Quat given_previous_;    // the last of them, as it was given
+  bool negated_ = false;   // whether it was negated
+  SignReport report_;
+};
 
 // Control points of the cubic quaternion Bézier spline through keys q_i at times t_i
 // (lecture, "单位四元数空间插值曲线的几何构造"), keys already sign-continuous:

@@ -34,6 +34,9 @@ class RotationCurve {
   RotationCurve(const Track& track, Interpolation interpolation);
   // The same with the track's rotations handed over as `keys` (made sign-continuous in place).
   RotationCurve(const Track& track, Interpolation interpolation, std::vector<Quat> keys);
+  // The same with keys a reader made sign-continuous already (ContinuousSigns), and `signs`
+  // the report of that; not for kCubicSpline, which plays its keys as given.
+  RotationCurve(const Track& track, Interpolation interpolation, std::vector<Quat> keys, SignReport signs);
   // A curve keeps a reference to its track: a temporary would leave it dangling.
   explicit RotationCurve(Track&&) = delete;
   RotationCurve(Track&&, Interpolation) = delete;

@@ -71,7 +71,9 @@ struct ResampledTrack {
 ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid, const ResampleOptions& options);
 // The same for a track done with once resampled: its rotations become the curve's keys, made
 // sign-continuous where they are instead of in a copy. `track` keeps its other members and
-// loses its rotations.
-ResampledTrack resampleTrack(Track&& track, const std::vector<double>& grid, const ResampleOptions& options);
+// loses its rotations. `continuous_signs`: given when a reader made the (LINEAR or STEP)
+// rotations sign-continuous already, as ContinuousSigns reported it.
+ResampledTrack resampleTrack(Track&& track, const std::vector<double>& grid, const ResampleOptions& options,
+                             std::optional<SignReport> continuous_signs = std::nullopt);
 
 }  // namespace rotkey

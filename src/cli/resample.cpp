@@ -159,12 +159,14 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
   auto work = [&]() {
     for (size_t n = next++; n < tracks.size(); n = next++) {
       Track& track = tracks[n];
+      // Rotation keys are made sign-continuous as they are read, while they are in cache.
+      std::optional<SignReport> continuous_signs;
       if (deferred) {
-        read_errors[n] = io::readDeferredKeys(*input.asset, track);
+        read_errors[n] = io::readDeferredKeys(*input.asset, track, &continuous_signs);
         if (!read_errors[n].ok()) continue;
       }
       // Its rotations become the curve's keys; the rest of the track stays for what follows.
-      results[n] = resampleTrack(std::move(track), grids.at(animationKey(track)), resample_options);
+      results[n] = resampleTrack(std::move(track), grids.at(animationKey(track)), resample_options, std::move(continuous_signs));
       if (!encoded.empty()) {
         Result<io::GltfKeys> keys = io::encodeGltfKeys(results[n].track, &shared_times.at(animationKey(track)));
         if (keys.ok()) encoded[n] = std::move(keys).value();

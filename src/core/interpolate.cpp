@@ -60,16 +60,23 @@ SignReport signReport(const std::vector<Quat>& keys) {
 }
 
 SignReport makeSignsContinuousReporting(std::vector<Quat>& keys) {
-  SignReport report;
-  const size_t n = keys.size();
-  report.first_half_turn = n;
-  if (n == 0) return report;
-  Quat* q = keys.data();
+  ContinuousSigns signs(keys.size());
+  signs.makeContinuous(keys.data(), keys.size());
+  return std::move(signs).report();
+}
+
+ContinuousSigns::ContinuousSigns(size_t count) : count_(count) { report_.first_half_turn = count; }
+
+void ContinuousSigns::makeContinuous(Quat* q, size_t count) {
+  if (count == 0) return;
+  const size_t first = done_;  // the index of q[0] among all keys
+  done_ += count;
   // Each dot product is of the keys as given: key k is negated when key k − 1 was negated
   // xor their dot product is negative (a zero one keeps key k as given). So no product waits
   // on the negation before it, and the loop carries one flag instead of a stored key.
-  Quat given_previous = q[0];
-  bool negated = false;
+  // The state is in locals for the loops (the rare call below would keep members in memory).
+  Quat given_previous = first == 0 ? q[0] : given_previous_;
+  bool negated = negated_;
   int flips = 0, negated_count = 0;
   const auto take = [&](size_t k, const Quat& given, double dot) {
     given_previous = given;
@@ -80,25 +87,26 @@ SignReport makeSignsContinuousReporting(std::vector<Quat>& keys) {
       ++negated_count;
     }
   };
-  size_t k = 1;
-  while (k < n) {
+  size_t k = first == 0 ? 1 : 0;
+  while (k < count) {
     // Narrow pairs in a loop of their own: a call in it would keep its values in memory.
-    for (; k < n; ++k) {
+    for (; k < count; ++k) {
       const Quat given = q[k];
       const double dot = quatDot(given_previous, given);
       if (std::fabs(dot) < kNarrowSegmentDot) break;
       take(k, given, dot);
     }
-    if (k == n) break;
+    if (k == count) break;
     const Quat given = q[k];
     const double dot = quatDot(given_previous, given);
-    noteWidePair(dot, k - 1, n, report);
+    noteWidePair(dot, first + k - 1, count_, report_);
     take(k, given, dot);
     ++k;
   }
-  report.flips = flips;
-  report.negated = negated_count;
-  return report;
+  given_previous_ = given_previous;
+  negated_ = negated;
+  report_.flips += flips;
+  report_.negated += negated_count;
 }
 
 BezierControls bezierControls(const std::vector<double>& times, const std::vector<Quat>& keys) {

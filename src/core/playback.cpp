@@ -63,6 +63,13 @@ RotationCurve::RotationCurve(const Track& track, Interpolation interpolation, st
   }
 }
 
+RotationCurve::RotationCurve(const Track& track, Interpolation interpolation, std::vector<Quat> keys, SignReport signs)
+    : track_(track), interpolation_(interpolation), keys_(std::move(keys)), signs_(std::move(signs)) {
+  if (interpolation == Interpolation::kSquad) {
+    squad_controls_ = squadControls(keys_);
+  }
+}
+
 const KeyControls& RotationCurve::bezierControlsOf(size_t k) const {
   CachedControls& slot = bezier_cache_[k % bezier_cache_.size()];
   if (slot.key != k) {

@@ -432,12 +432,16 @@ std::vector<double> uniformGrid(double first, double last, double fps) {
 namespace {
 
 // `rotations`: the track's (its own are not read).
-ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations, const std::vector<double>& grid, const ResampleOptions& options) {
+// `continuous_signs`: see resampleTrack.
+ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations, const std::vector<double>& grid, const ResampleOptions& options,
+                                 std::optional<SignReport> continuous_signs = std::nullopt) {
   ResampledTrack out;
   ResampleReport& report = out.report;
   report.keys_in = track.keyCount();
-  warnAboutGimbalLock(track, rotations, report);
-  const RotationCurve curve(track, interpolationOf(options.method, track), std::move(rotations));
+  warnAboutGimbalLock(track, rotations, report);  // sign-blind
+  const Interpolation interpolation = interpolationOf(options.method, track);
+  const RotationCurve curve = continuous_signs ? RotationCurve(track, interpolation, std::move(rotations), std::move(*continuous_signs))
+                                               : RotationCurve(track, interpolation, std::move(rotations));
   reportSigns(track, curve, options.method, report);
 
   const bool step = curve.interpolation() == Interpolation::kStep;
@@ -696,11 +700,11 @@ ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid
   return resampleRotations(track, track.rotations, grid, options);
 }
 
-ResampledTrack resampleTrack(Track&& track, const std::vector<double>& grid, const ResampleOptions& options) {
+ResampledTrack resampleTrack(Track&& track, const std::vector<double>& grid, const ResampleOptions& options, std::optional<SignReport> continuous_signs) {
   if (track.path != Path::kRotation) return resampleValues(track, grid, options.method);
   std::vector<Quat> keys = std::move(track.rotations);
   track.rotations.clear();
-  return resampleRotations(track, std::move(keys), grid, options);
+  return resampleRotations(track, std::move(keys), grid, options, std::move(continuous_signs));
 }
 
 }  // namespace rotkey

@@ -1,6 +1,7 @@
 // Inside src/io: what a read glTF asset keeps for writing it back.
 #pragma once
 
+#include <algorithm>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -56,17 +57,20 @@ struct AccessorValues {
     std::memcpy(stored, floats + k * stride, sizeof(float) * components);
     for (int c = 0; c < components; ++c) out[c] = stored[c];
   }
-  // The same for a caller that knows the accessor has N components: a fixed-size copy, no
-  // library call per element.
+  // Elements [begin, begin + n) into out, n × N numbers, for a caller that knows the accessor
+  // has N components: fixed-size copies, and the question of where they lie asked once.
   template <int N>
-  void element(size_t k, double* out) const {
+  void elements(size_t begin, size_t n, double* out) const {
     if (floats == nullptr) {
-      for (int c = 0; c < N; ++c) out[c] = values[k * N + c];
+      std::copy_n(values.data() + begin * N, n * N, out);
       return;
     }
-    float stored[N];
-    std::memcpy(stored, floats + k * stride, sizeof(stored));
-    for (int c = 0; c < N; ++c) out[c] = stored[c];
+    const unsigned char* from = floats + begin * stride;
+    for (size_t i = 0; i < n; ++i, from += stride) {
+      float stored[N];
+      std::memcpy(stored, from, sizeof(stored));
+      for (int c = 0; c < N; ++c) out[i * N + c] = stored[c];
+    }
   }
   // Every number, decoded, count × components.
   std::vector<double> decoded() const {

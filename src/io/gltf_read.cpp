@@ -1,8 +1,10 @@
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <tiny_gltf.h>
@@ -244,45 +246,84 @@ class AnimationReader {
  public:
   std::vector<std::pair<double, double>>* time_spans_ = nullptr;  // where read() puts deferred spans
 
+  // Keys are read a block at a time: decoded into the stack, checked (and normalised) there in
+  // a loop that holds everything in registers, then appended. Reserved and appended, not
+  // resized: zeroing memory about to be written costs a pass.
+  static constexpr size_t kBlock = 1024;  // 32 KiB of quaternions: within the L1 cache
+
   static Status readTimes(const AccessorValues& times, const std::string& where, Track& track) {
-    // Reserved and appended, not resized: zeroing memory about to be written costs a pass.
     track.times.clear();
     track.times.reserve(times.count);
-    for (size_t k = 0; k < times.count; ++k) {
-      double t;
-      times.element<1>(k, &t);
-      if (!std::isfinite(t) || t < 0) return invalidInput(where + ".input", "time " + std::to_string(k) + " is " + formatNumber(t) + " (times must be finite and >= 0)");
-      if (k > 0 && !(t > track.times[k - 1])) {
-        return invalidInput(where + ".input", "times must increase strictly: time " + std::to_string(k) + " (" + formatNumber(t) + ") follows " + formatNumber(track.times[k - 1]));
+    double block[kBlock];
+    double previous = -std::numeric_limits<double>::infinity();
+    for (size_t begin = 0; begin < times.count; begin += kBlock) {
+      const size_t count = std::min(kBlock, times.count - begin);
+      times.elements<1>(begin, count, block);
+      bool ordered = true;  // finite, >= 0 and increasing strictly
+      for (size_t i = 0; i < count; ++i) {
+        const double t = block[i];
+        ordered &= (t >= 0) & (t <= std::numeric_limits<double>::max()) & (t > previous);
+        previous = t;
       }
-      track.times.push_back(t);
+      if (!ordered) return timesError(block, count, begin, where, track);
+      track.times.insert(track.times.end(), block, block + count);
     }
     return Status::success();
   }
 
-  // LINEAR and STEP rotation keys, normalised, in one pass over the stored numbers.
-  static Status readRotations(const AccessorValues& output, const std::string& where, Track& track) {
+  // The message for the first wrong time of the block at `begin`; `track.times` holds those before it.
+  static Status timesError(const double* block, size_t count, size_t begin, const std::string& where, const Track& track) {
+    for (size_t i = 0; i < count; ++i) {
+      const size_t k = begin + i;
+      const double t = block[i];
+      if (!std::isfinite(t) || t < 0) return invalidInput(where + ".input", "time " + std::to_string(k) + " is " + formatNumber(t) + " (times must be finite and >= 0)");
+      const double before = i > 0 ? block[i - 1] : (k > 0 ? track.times.back() : t);
+      if (k > 0 && !(t > before)) {
+        return invalidInput(where + ".input", "times must increase strictly: time " + std::to_string(k) + " (" + formatNumber(t) + ") follows " + formatNumber(before));
+      }
+    }
+    return Status::success();  // not reached: the block had a wrong time
+  }
+
+  // LINEAR and STEP rotation keys, normalised; with `signs`, made sign-continuous too, a
+  // block at a time, while the block is in cache.
+  static Status readRotations(const AccessorValues& output, const std::string& where, Track& track, ContinuousSigns* signs) {
     track.format = RotationFormat{Representation::kQuaternion, {}};
     track.rotations.clear();
-    track.rotations.reserve(track.times.size());  // as readTimes does
-    for (size_t k = 0; k < track.times.size(); ++k) {
-      double xyzw[4];
-      output.element<4>(k, xyzw);
-      const Quat value = quatFromXyzw(xyzw);
-      const double length = quatLength(value);
-      if (!(length > 1e-6) || !std::isfinite(length)) {
-        return invalidInput(where + ".output", "key " + std::to_string(k) + " is a zero or non-finite quaternion");
+    const size_t n = track.times.size();
+    track.rotations.reserve(n);
+    double xyzw[4 * kBlock];
+    Quat block[kBlock];
+    for (size_t begin = 0; begin < n; begin += kBlock) {
+      const size_t count = std::min(kBlock, n - begin);
+      output.elements<4>(begin, count, xyzw);
+      size_t valid = 0, non_unit = 0;
+      for (size_t i = 0; i < count; ++i) {
+        const Quat value = quatFromXyzw(&xyzw[4 * i]);
+        const double length = quatLength(value);
+        valid += (length > 1e-6) & (length <= std::numeric_limits<double>::max());  // not zero, finite
+        non_unit += std::fabs(length - 1.0) > kUnitQuaternionSlack;
+        const double scale = 1 / length;  // one division, not four
+        block[i] = Quat(value.w * scale, value.x * scale, value.y * scale, value.z * scale);
       }
-      if (std::fabs(length - 1.0) > kUnitQuaternionSlack) ++track.non_unit_keys;
-      const double scale = 1 / length;  // one division, not four
-      track.rotations.emplace_back(value.w * scale, value.x * scale, value.y * scale, value.z * scale);
+      if (valid < count) {
+        for (size_t i = 0;; ++i) {
+          const double length = quatLength(quatFromXyzw(&xyzw[4 * i]));
+          if (!(length > 1e-6) || !std::isfinite(length)) return invalidInput(where + ".output", "key " + std::to_string(begin + i) + " is a zero or non-finite quaternion");
+        }
+      }
+      track.non_unit_keys += static_cast<int>(non_unit);
+      if (signs != nullptr) signs->makeContinuous(block, count);
+      track.rotations.insert(track.rotations.end(), block, block + count);
     }
     return Status::success();
   }
 
   // The output half of readSampler, for a track whose times are read.
   // `done_with_values`: tell the buffer the values are read (see AccessorValues::doneWith).
-  Status readValues(const json& sampler, const std::string& where, Track& track, bool done_with_values = false) {
+  // `continuous_signs`: see readDeferredKeys.
+  Status readValues(const json& sampler, const std::string& where, Track& track, bool done_with_values = false,
+                    std::optional<SignReport>* continuous_signs = nullptr) {
     const bool cubic = track.interpolation == Interpolation::kCubicSpline;
     const size_t keys = track.times.size();
     const bool rotation = track.path == Path::kRotation;
@@ -310,8 +351,11 @@ class AnimationReader {
     }
     track.storage = std::string(type) + " " + componentTypeName(output.value().component_type) + (output.value().normalized ? " normalized" : "");
     if (rotation && !cubic) {
-      Status read = readRotations(output.value(), where, track);
+      std::optional<ContinuousSigns> signs;
+      if (continuous_signs != nullptr) signs.emplace(keys);
+      Status read = readRotations(output.value(), where, track, signs ? &*signs : nullptr);
       if (read.ok() && done_with_values) output.value().doneWith();
+      if (read.ok() && signs) *continuous_signs = std::move(*signs).report();
       return read;
     }
     const std::vector<double> v = output.value().decoded();
@@ -464,7 +508,7 @@ Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options) {
   return result;
 }
 
-Status readDeferredKeys(const GltfAsset& asset, Track& track) {
+Status readDeferredKeys(const GltfAsset& asset, Track& track, std::optional<SignReport>* continuous_signs) {
   // read() checked the way to the sampler and its input accessor.
   const json& animation = asset.document["animations"][static_cast<size_t>(track.source_animation)];
   const size_t s = animation["channels"][static_cast<size_t>(track.source_channel)]["sampler"].get<size_t>();
@@ -478,7 +522,7 @@ Status readDeferredKeys(const GltfAsset& asset, Track& track) {
   Clip unused_clip;
   std::vector<GltfAsset::PassThrough> unused_pass_through;
   AnimationReader reader(asset, unused_clip, unused_pass_through, false);
-  return reader.readValues(sampler, where, track, /*done_with_values=*/true);
+  return reader.readValues(sampler, where, track, /*done_with_values=*/true, continuous_signs);
 }
 
 size_t nodeCount(const GltfAsset& asset) {

@@ -117,6 +117,47 @@ def test_bad_gltf_is_refused_by_message(tmp_path, case):
     assert source.read_bytes() == before
 
 
+# Keys are read 1024 at a time (gltf_read.cpp's kBlock): a wrong key first in a block, last in
+# one and in the last, short one is named as any other, in every command.
+LONG_KEYS = 2500
+
+
+def f32(x):
+    """x as glTF stores it, as rotkey prints it."""
+    return repr(float(np.float32(x)))
+
+
+LONG_CASES = {
+    "time_falls_first_in_a_block": (lambda times, rotations: times.__setitem__(1024, 1.0225),
+                                    f"animations[0].samplers[0].input: times must increase strictly: time 1024 ({f32(1.0225)}) follows {f32(1.023)}"),
+    "time_repeats_last_in_a_block": (lambda times, rotations: times.__setitem__(2047, times[2046]),
+                                     f"animations[0].samplers[0].input: times must increase strictly: time 2047 ({f32(2.046)}) follows {f32(2.046)}"),
+    "time_infinite_in_the_last_block": (lambda times, rotations: times.__setitem__(2400, float("inf")),
+                                        "animations[0].samplers[0].input: time 2400 is inf (times must be finite and >= 0)"),
+    "zero_key_first_in_a_block": (lambda times, rotations: rotations.__setitem__(1024, [0, 0, 0, 0]),
+                                  "animations[0].samplers[0].output: key 1024 is a zero or non-finite quaternion"),
+    "nan_key_in_the_last_block": (lambda times, rotations: rotations.__setitem__(2499, [0, float("nan"), 0, 1]),
+                                  "animations[0].samplers[0].output: key 2499 is a zero or non-finite quaternion"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(LONG_CASES))
+def test_a_wrong_key_of_a_long_track_is_named_wherever_it_lies(tmp_path, case):
+    mutate, message = LONG_CASES[case]
+    times = [k / 1000 for k in range(LONG_KEYS)]
+    rotations = [list(q) for q in random_rotations(LONG_KEYS, seed=3)]
+    mutate(times, rotations)
+    b = Builder(["A"])
+    b.channel(0, "rotation", b.accessor(times), b.accessor(rotations))
+    source = b.finish(tmp_path / "bad.gltf")
+    for command in (["convert", source, "-o", tmp_path / "out.glb"],
+                    ["resample", source, "-o", tmp_path / "out.glb", "--fps", "30"]):
+        code, stdout, err = run(*command)
+        assert code == 2, err
+        assert err == f"rotkey: error: {source}: {message}\n"
+    assert sorted(os.listdir(tmp_path)) == ["bad.gltf"]
+
+
 def test_tinygltf_is_quoted_for_what_stopped_it_not_for_what_it_read_anyway(tmp_path):
     """tinygltf notes a channel without a node (KHR_animation_pointer's) and reads on; when
     something else then stops it (a light without its type), that is what the message says."""

@@ -115,6 +115,40 @@ TEST(Signs, FixingReportsTheKeysAsGiven) {
   EXPECT_EQ(fixing.wide_segments, wide);
 }
 
+TEST(Signs, BlocksGiveTheKeysAndReportOfOnePass) {
+  // The keys of FixingReportsTheKeysAsGiven's kind: flips, wide pairs and exact half turns,
+  // some of them across the ends of blocks.
+  std::vector<Quat> keys = walk(300, 45);
+  std::mt19937 engine(46);
+  for (Quat& q : keys) {
+    if (engine() % 3 == 0) q = -q;
+  }
+  const Quat x_half(0, 1, 0, 0);
+  keys.insert(keys.begin() + 40, {x_half, identityQuat(), -x_half, -identityQuat()});
+  std::vector<Quat> whole = keys;
+  const SignReport once = makeSignsContinuousReporting(whole);
+  ASSERT_GT(once.negated, 50);
+  ASSERT_GT(once.wide_segments.size(), 3u);
+  ASSERT_EQ(once.first_half_turn, 40u);
+  for (const std::vector<size_t>& sizes : {std::vector<size_t>{1, 1, 38, 1, 1, 1, 261}, std::vector<size_t>{41, 0, 2, 261},
+                                            std::vector<size_t>{304}, std::vector<size_t>{7, 7, 7, 283}}) {
+    std::vector<Quat> blocks = keys;
+    ContinuousSigns signs(blocks.size());
+    size_t begin = 0;
+    for (size_t size : sizes) {
+      signs.makeContinuous(blocks.data() + begin, size);
+      begin += size;
+    }
+    ASSERT_EQ(begin, blocks.size());
+    const SignReport report = std::move(signs).report();
+    EXPECT_EQ(blocks, whole);
+    EXPECT_EQ(report.flips, once.flips);
+    EXPECT_EQ(report.negated, once.negated);
+    EXPECT_EQ(report.first_half_turn, once.first_half_turn);
+    EXPECT_EQ(report.wide_segments, once.wide_segments);
+  }
+}
+
 TEST(Bezier, UniformKeysMatchTheLectureConstruction) {
   const std::vector<Quat> keys = walk(12, 51);
   std::vector<double> times;

@@ -6,9 +6,11 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "rotkey/interpolate.hpp"
 #include "rotkey/io/file.hpp"
 #include "rotkey/io/shared_bytes.hpp"
 #include "rotkey/status.hpp"
@@ -51,8 +53,10 @@ Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options);
 
 // Reads the times and values of a track that readGltf left without them
 // (GltfReadOptions::defer_values), with the errors readGltf would have given. Safe to call for
-// different tracks of one asset from different threads.
-Status readDeferredKeys(const GltfAsset& asset, Track& track);
+// different tracks of one asset from different threads. With `continuous_signs`, LINEAR and
+// STEP rotation keys are also made sign-continuous as they are read, and their report (that
+// of makeSignsContinuousReporting) is put there; other tracks leave it empty.
+Status readDeferredKeys(const GltfAsset& asset, Track& track, std::optional<SignReport>* continuous_signs = nullptr);
 
 struct GltfWriteOptions {
   std::string output_path;  // decides the name of the .bin beside a .gltf; "-" embeds
