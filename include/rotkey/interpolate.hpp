@@ -40,13 +40,24 @@ struct SignReport {
 class WideSegmentCursor {
  public:
   bool anyIn(const std::vector<size_t>& wide, size_t from, size_t to) {
-    while (next_ > 0 && wide[next_ - 1] >= from) --next_;
-    while (next_ < wide.size() && wide[next_] < from) ++next_;
-    return next_ < wide.size() && wide[next_] <= to;
+    // Mostly `from` lies between the same two wide segments as at the last call.
+    if (!(from >= lowest_from_ && from <= at_)) moveTo(wide, from);
+    return at_ <= to;
   }
 
  private:
+  void moveTo(const std::vector<size_t>& wide, size_t from) {
+    while (next_ > 0 && wide[next_ - 1] >= from) --next_;
+    while (next_ < wide.size() && wide[next_] < from) ++next_;
+    lowest_from_ = next_ > 0 ? wide[next_ - 1] + 1 : 0;
+    at_ = next_ < wide.size() ? wide[next_] : static_cast<size_t>(-1);
+  }
+
   size_t next_ = 0;  // the first wide segment not before the last `from`
+  // The `from`s for which next_ stays: after the wide segment before it, up to wide[next_]
+  // (at_, or the largest size_t when there is none). Empty until the first call.
+  size_t lowest_from_ = 1;
+  size_t at_ = 0;
 };
 constexpr double kNarrowSegmentDot = 0.99619469809174553;  // cos 5°, the half-angle of 10°
 // What angularDistanceUpperBound gives such a pair at most: π·sin 5° (before rounding).

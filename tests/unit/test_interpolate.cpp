@@ -149,6 +149,25 @@ TEST(Signs, BlocksGiveTheKeysAndReportOfOnePass) {
   }
 }
 
+TEST(WideSegmentCursor, FindsWhatASearchFinds) {
+  // Ranges mostly moving forward, as walks ask, some back, some starting or ending on a wide
+  // segment or right after one, and lists with none, one, and wide segments side by side.
+  for (const std::vector<size_t>& wide : {std::vector<size_t>{}, std::vector<size_t>{0}, std::vector<size_t>{5},
+                                          std::vector<size_t>{3, 4, 5, 9, 17, 18, 30}}) {
+    WideSegmentCursor cursor;
+    std::mt19937 engine(47);
+    size_t from = 0;
+    for (int question = 0; question < 2000; ++question) {
+      const unsigned step = engine() % 8;
+      from = step == 0 ? from - std::min<size_t>(from, engine() % 6) : std::min<size_t>(from + step / 3, 35);
+      const size_t to = from + engine() % 4;
+      bool any = false;
+      for (size_t w : wide) any = any || (w >= from && w <= to);
+      ASSERT_EQ(cursor.anyIn(wide, from, to), any) << "[" << from << ", " << to << "] question " << question;
+    }
+  }
+}
+
 TEST(Bezier, UniformKeysMatchTheLectureConstruction) {
   const std::vector<Quat> keys = walk(12, 51);
   std::vector<double> times;
