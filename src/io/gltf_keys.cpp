@@ -1,3 +1,5 @@
+#include <cstring>
+
 #include "rotkey/io/gltf.hpp"
 #include "rotkey/io/xyzw.hpp"
 #include "rotkey/number_format.hpp"
@@ -17,9 +19,20 @@ Result<std::shared_ptr<const std::vector<float>>> encodeGltfTimes(const std::vec
   return std::shared_ptr<const std::vector<float>>(std::move(floats));
 }
 
+namespace {
+
+// a == b, mostly by comparing bytes: times that are the same are the same doubles, but for
+// a zero's sign.
+bool sameTimes(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  return a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0 || a == b;
+}
+
+}  // namespace
+
 Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared) {
   GltfKeys keys;
-  if (shared != nullptr && track.times == shared->seconds) {
+  if (shared != nullptr && sameTimes(track.times, shared->seconds)) {
     keys.times = shared->floats;
   } else {
     Result<std::shared_ptr<const std::vector<float>>> times = encodeGltfTimes(track.times, "\"" + track.target + "\" " + pathName(track.path));
