@@ -172,9 +172,27 @@ Result<std::vector<unsigned char>> readInputBytes(const std::string& path) {
   return readInputAs<std::vector<unsigned char>>(path);
 }
 
+void PageRelease::add(const unsigned char* begin, const unsigned char* end) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  pending_bytes_ += static_cast<size_t>(end - begin);
+  // Merged with the ranges it touches or overlaps, so that the pages across them go too.
+  auto next = pending_.lower_bound(begin);
+  if (next != pending_.begin() && std::prev(next)->second >= begin) --next;
+  while (next != pending_.end() && next->first <= end) {
+    begin = std::min(begin, next->first);
+    end = std::max(end, next->second);
+    next = pending_.erase(next);
+  }
+  pending_.emplace(begin, end);
+  if (pending_bytes_ < kBatchBytes) return;
+  const auto page = static_cast<uintptr_t>(::sysconf(_SC_PAGESIZE));
+  for (const auto& [from, to] : pending_) adviseWholePages(from, static_cast<size_t>(to - from), page, MADV_DONTNEED);
+  pending_.clear();
+  pending_bytes_ = 0;
+}
+
 void SharedBytes::doneWith(const unsigned char* begin, size_t size) const {
-  if (!mapped_) return;  // anonymous memory would come back as zeros
-  adviseWholePages(begin, size, static_cast<uintptr_t>(::sysconf(_SC_PAGESIZE)), MADV_DONTNEED);
+  if (release_ != nullptr) release_->add(begin, begin + size);  // anonymous memory would come back as zeros
 }
 
 Result<SharedBytes> readInputShared(const std::string& path) {
@@ -190,7 +208,7 @@ Result<SharedBytes> readInputShared(const std::string& path) {
       ::close(fd);
       if (mapped != MAP_FAILED) {
         std::shared_ptr<const void> owner(mapped, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
-        return SharedBytes(std::move(owner), static_cast<const unsigned char*>(mapped), size, true);
+        return SharedBytes(std::move(owner), static_cast<const unsigned char*>(mapped), size, std::make_shared<PageRelease>());
       }
     } else if (fd >= 0) {
       ::close(fd);

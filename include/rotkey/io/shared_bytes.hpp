@@ -4,10 +4,27 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace rotkey::io {
+
+// The parts of a mapped file its readers are done with, handed back to the kernel in batches:
+// each madvise makes every other core flush its TLB (an interrupt each, costly in a virtual
+// machine), so hundreds of channels should not make one call each.
+class PageRelease {
+ public:
+  // Notes [begin, end) as done with; once kBatchBytes are noted, releases their whole pages.
+  void add(const unsigned char* begin, const unsigned char* end);
+
+ private:
+  static constexpr size_t kBatchBytes = size_t(16) << 20;
+  std::mutex mutex_;
+  std::map<const unsigned char*, const unsigned char*> pending_;  // begin -> end, neighbours merged
+  size_t pending_bytes_ = 0;
+};
 
 class SharedBytes {
  public:
@@ -19,24 +36,26 @@ class SharedBytes {
     size_ = owned->size();
     owner_ = std::move(owned);
   }
-  // `mapped`: the bytes are a read-only mapping of a file, which the kernel can read again.
-  SharedBytes(std::shared_ptr<const void> owner, const unsigned char* data, size_t size, bool mapped = false)
-      : owner_(std::move(owner)), data_(data), size_(size), mapped_(mapped) {}
+  // `release`: given when the bytes are a read-only mapping of a file, which the kernel can
+  // read again; it takes what doneWith() is told.
+  SharedBytes(std::shared_ptr<const void> owner, const unsigned char* data, size_t size, std::shared_ptr<PageRelease> release = nullptr)
+      : owner_(std::move(owner)), data_(data), size_(size), release_(std::move(release)) {}
 
   const unsigned char* data() const { return data_; }
   size_t size() const { return size_; }
   // [offset, offset + size), which the caller has checked lies inside.
-  SharedBytes view(size_t offset, size_t size) const { return {owner_, data_ + offset, size, mapped_}; }
+  SharedBytes view(size_t offset, size_t size) const { return {owner_, data_ + offset, size, release_}; }
   // Says [begin, begin + size) is read for now: of a mapped file, the whole pages inside leave
-  // the process's memory (a later read maps them again from the page cache, unchanged), so a
-  // big input is not held whole while its channels are worked through. Otherwise nothing.
+  // the process's memory (a later read maps them again from the page cache, unchanged), in
+  // batches (PageRelease), so a big input is not held whole while its channels are worked
+  // through. Otherwise nothing.
   void doneWith(const unsigned char* begin, size_t size) const;
 
  private:
   std::shared_ptr<const void> owner_;
   const unsigned char* data_ = nullptr;
   size_t size_ = 0;
-  bool mapped_ = false;
+  std::shared_ptr<PageRelease> release_;
 };
 
 }  // namespace rotkey::io
