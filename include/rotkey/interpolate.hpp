@@ -3,6 +3,7 @@
 // the second key is chosen to make the dot product with the first non-negative.
 #pragma once
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -59,6 +60,14 @@ class WideSegmentCursor {
   size_t lowest_from_ = 1;
   size_t at_ = 0;
 };
+// Asks for the keys some way after key k of a walk over them: they were written when the
+// channel was read, and most have left the core's cache since (perf showed half the slerp
+// walk's time spent waiting for them). 64 keys, 2 KiB, cover a few samples' memory latency.
+inline void prefetchKeysAfter(const std::vector<Quat>& keys, size_t k) {
+#if defined(__GNUC__)
+  if (!keys.empty()) __builtin_prefetch(&keys[std::min(k + 64, keys.size() - 1)]);
+#endif
+}
 constexpr double kNarrowSegmentDot = 0.99619469809174553;  // cos 5°, the half-angle of 10°
 // What angularDistanceUpperBound gives such a pair at most: π·sin 5° (before rounding).
 constexpr double kNarrowSegmentTurnBound = kPi * 0.08715574274765817;

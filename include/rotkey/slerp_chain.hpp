@@ -44,6 +44,7 @@ class SlerpChain {
       previous_u_ = u;
       started_ = true;
     }
+    prefetchKeysAfter(keys_, segment);
     if (u == 0) return keys_[segment];
     return between();
   }
