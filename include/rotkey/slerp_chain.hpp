@@ -25,8 +25,9 @@ class SlerpChain {
   SlerpChain(const std::vector<double>& times, const std::vector<Quat>& keys, const std::vector<size_t>* wide_segments = nullptr);
 
   // The chain at t, for t not below the previous call's (outside the keys: the end keys).
-  // Inline: it is the loop body of every slerp resample.
-  Quat at(double t) {
+  // Inline, always (GCC stops inlining it at this size): it is the loop body of every slerp
+  // resample.
+  [[gnu::always_inline]] inline Quat at(double t) {
     const size_t last = keys_.size() - 1;
     const double* times = times_.data();
     previous_segment_ = segment_;
