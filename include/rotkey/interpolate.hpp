@@ -60,9 +60,10 @@ class WideSegmentCursor {
   size_t lowest_from_ = 1;
   size_t at_ = 0;
 };
-// Asks for the keys some way after key k of a walk over them: they were written when the
-// channel was read, and most have left the core's cache since (perf showed half the slerp
-// walk's time spent waiting for them). 64 keys, 2 KiB, cover a few samples' memory latency.
+// Asks for the keys some way after key k of a pass over them. Each of a channel's passes
+// (reading, the walk, encoding) writes more than the core's cache holds, so the next finds
+// most of it gone: perf showed half the slerp walk's time spent waiting for keys, and much of
+// encoding's. 64 keys, 2 KiB, cover a few samples' memory latency.
 inline void prefetchKeysAfter(const std::vector<Quat>& keys, size_t k) {
 #if defined(__GNUC__)
   if (!keys.empty()) __builtin_prefetch(&keys[std::min(k + 64, keys.size() - 1)]);
