@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <tiny_gltf.h>
 
@@ -306,11 +306,9 @@ class AnimationReader {
         const double scale = 1 / length;  // one division, not four
         block[i] = Quat(value.w * scale, value.x * scale, value.y * scale, value.z * scale);
       }
-      if (valid < count) {
-        for (size_t i = 0;; ++i) {
-          const double length = quatLength(quatFromXyzw(&xyzw[4 * i]));
-          if (!(length > 1e-6) || !std::isfinite(length)) return invalidInput(where + ".output", "key " + std::to_string(begin + i) + " is a zero or non-finite quaternion");
-        }
+      for (size_t i = 0; valid < count && i < count; ++i) {  // the first key that is not
+        const double length = quatLength(quatFromXyzw(&xyzw[4 * i]));
+        if (!(length > 1e-6) || !std::isfinite(length)) return invalidInput(where + ".output", "key " + std::to_string(begin + i) + " is a zero or non-finite quaternion");
       }
       track.non_unit_keys += static_cast<int>(non_unit);
       if (signs != nullptr) signs->makeContinuous(block, count);
