@@ -83,14 +83,20 @@ TEST(Signs, MakeContinuousNegatesOnlyWhatIsNeeded) {
   }
 }
 
-TEST(Signs, FixingReportsTheKeysAsGiven) {
-  // Random flips and exact half turns (dot products of +0 and -0): the pass that fixes signs
-  // sees what signReport sees of the keys as given.
-  std::vector<Quat> keys = walk(200, 43);
-  std::mt19937 engine(44);
+// walk(n, seed) with a third of its keys negated at random.
+std::vector<Quat> walkWithFlips(size_t n, unsigned seed, unsigned flip_seed) {
+  std::vector<Quat> keys = walk(n, seed);
+  std::mt19937 engine(flip_seed);
   for (Quat& q : keys) {
     if (engine() % 3 == 0) q = -q;
   }
+  return keys;
+}
+
+TEST(Signs, FixingReportsTheKeysAsGiven) {
+  // Random flips and exact half turns (dot products of +0 and -0): the pass that fixes signs
+  // sees what signReport sees of the keys as given.
+  std::vector<Quat> keys = walkWithFlips(200, 43, 44);
   // First, where nothing before decides a sign: the identity, its negation (which the fix
   // negates back), then a half turn about x, whose dot product with either is exactly ±0.
   const Quat x_half(0, 1, 0, 0);
@@ -118,11 +124,7 @@ TEST(Signs, FixingReportsTheKeysAsGiven) {
 TEST(Signs, BlocksGiveTheKeysAndReportOfOnePass) {
   // The keys of FixingReportsTheKeysAsGiven's kind: flips, wide pairs and exact half turns,
   // some of them across the ends of blocks.
-  std::vector<Quat> keys = walk(300, 45);
-  std::mt19937 engine(46);
-  for (Quat& q : keys) {
-    if (engine() % 3 == 0) q = -q;
-  }
+  std::vector<Quat> keys = walkWithFlips(300, 45, 46);
   const Quat x_half(0, 1, 0, 0);
   keys.insert(keys.begin() + 40, {x_half, identityQuat(), -x_half, -identityQuat()});
   std::vector<Quat> whole = keys;
