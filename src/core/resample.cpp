@@ -517,13 +517,25 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       // general path.
       SlerpChain chain(curve.track().times, curve.keys(), &curve.signReport().wide_segments);
       chain.at(grid[0]);
+      // Whether the last key appended has the keys' own sign, as the chain's samples have.
+      // Then a sample the chain reaches turning less than 179° (mayTurn() false: its bound
+      // is an upper bound) is less than 90° from it on the unit sphere of quaternions, their
+      // dot product positive: matchSign would keep it, so it is appended as it is. A split
+      // may have left its last key negated (a piece it could not split below 179°).
+      bool keys_sign = true;
       for (size_t k = 1; k < grid.size(); ++k) {
         const Quat q = chain.at(grid[k]);
-        if (chain.mayTurn(kMaxSlerpSegmentRad) && too_wide(grid[k - 1], grid[k])) {
+        const bool may_turn = chain.mayTurn(kMaxSlerpSegmentRad);
+        if (may_turn && too_wide(grid[k - 1], grid[k])) {
           ++report.segments_split;
           appendSplit(curve, grid[k - 1], grid[k], dense, 0, options.float32_times, too_wide);
+          keys_sign = false;
+        } else if (!may_turn && keys_sign) {
+          dense.times.push_back(grid[k]);
+          dense.values.push_back(q);
         } else {
           appendKey(grid[k], q, dense);
+          keys_sign = dense.values.back() == q;
         }
       }
     } else if (!options.tolerance_rad) {

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <initializer_list>
+#include <random>
 
 #include "rotation_matchers.hpp"
 #include "rotkey/key_snap.hpp"
@@ -55,6 +56,35 @@ TEST(Resample, OutputIsSignContinuousAndSplitsHalfTurns) {
     EXPECT_LT(angularDistance(r.track.rotations[k - 1], r.track.rotations[k]), kMaxSlerpSegmentRad);
   }
   EXPECT_TRUE(sameRotation(RotationCurve(r.track).at(0.5), aboutAxis(Vec3(0, 0, 1), 0.75 * kPi), 1e-12));
+}
+
+TEST(Resample, ASlerpChainStaysSignContinuousPastASplit) {
+  // Keys 70° apart about Z inside one grid interval (280°: split), then a slow turn about X
+  // sampled at keys and between them, its keys given with random signs: every output key is
+  // on the previous one's side and is the curve's rotation.
+  std::vector<double> times;
+  std::vector<Quat> keys;
+  for (int k = 0; k <= 4; ++k) {
+    times.push_back(k * 0.1);
+    keys.push_back(aboutAxis(Vec3(0, 0, 1), k * 70 * kPi / 180));
+  }
+  std::mt19937 engine(5);
+  for (int k = 1; k <= 40; ++k) {
+    times.push_back(0.4 + k * 0.05);
+    const Quat q = aboutAxis(Vec3(1, 0, 0), k * 3 * kPi / 180) * keys[4];
+    keys.push_back(engine() % 2 ? -q : q);
+  }
+  const Track track = slerpTrack(times, keys);
+  std::vector<double> grid = {0.0, 0.4};
+  for (int k = 1; k <= 50; ++k) grid.push_back(0.4 + k * 0.04);
+  const ResampledTrack r = resampleTrack(track, grid, {});
+  EXPECT_EQ(r.report.segments_split, 1);
+  ASSERT_GT(r.track.keyCount(), grid.size());
+  const RotationCurve curve(track);
+  for (size_t k = 1; k < r.track.keyCount(); ++k) {
+    EXPECT_GT(quatDot(r.track.rotations[k - 1], r.track.rotations[k]), 0.0) << k;
+    EXPECT_TRUE(sameRotation(r.track.rotations[k], curve.at(r.track.times[k]), 1e-12)) << k;
+  }
 }
 
 TEST(Reduce, KeepsEndsAndStaysWithinToleranceAtEveryCheckPoint) {
