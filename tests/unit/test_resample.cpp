@@ -40,6 +40,14 @@ Track slerpTrack(const std::vector<double>& times, const std::vector<Quat>& keys
   return t;
 }
 
+// Five slerp keys 0.1 s and 70° apart about Z from time 0: 280° between 0 and 0.4 s.
+void appendFastTurnAboutZ(std::vector<double>& times, std::vector<Quat>& keys) {
+  for (int k = 0; k <= 4; ++k) {
+    times.push_back(k * 0.1);
+    keys.push_back(aboutAxis(Vec3(0, 0, 1), k * 70 * kPi / 180));
+  }
+}
+
 TEST(Resample, OutputIsSignContinuousAndSplitsHalfTurns) {
   // Per-angle Euler from 0° to 270° about Z in one interval: the curve turns 270° between the
   // two grid times, so the interval is split until no segment is 179° or more.
@@ -64,10 +72,7 @@ TEST(Resample, ASlerpChainStaysSignContinuousPastASplit) {
   // on the previous one's side and is the curve's rotation.
   std::vector<double> times;
   std::vector<Quat> keys;
-  for (int k = 0; k <= 4; ++k) {
-    times.push_back(k * 0.1);
-    keys.push_back(aboutAxis(Vec3(0, 0, 1), k * 70 * kPi / 180));
-  }
+  appendFastTurnAboutZ(times, keys);
   std::mt19937 engine(5);
   for (int k = 1; k <= 40; ++k) {
     times.push_back(0.4 + k * 0.05);
@@ -250,10 +255,7 @@ TEST(Resample, WithAToleranceSlerpIntervalsThatTurnTooFarAreSplitToo) {
   // Five slerp keys 70° apart about Z inside one grid interval: the curve turns 280° there.
   std::vector<double> times;
   std::vector<Quat> keys;
-  for (int k = 0; k <= 4; ++k) {
-    times.push_back(k * 0.1);
-    keys.push_back(aboutAxis(Vec3(0, 0, 1), k * 70 * kPi / 180));
-  }
+  appendFastTurnAboutZ(times, keys);
   const Track track = slerpTrack(times, keys);
   ResampleOptions options;
   options.tolerance_rad = 1.0 * kPi / 180;
