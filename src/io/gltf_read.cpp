@@ -18,6 +18,10 @@
 namespace rotkey::io {
 namespace {
 
+// Whether a stored quaternion of this length is a rotation key: not zero, finite. Without a
+// branch: the LINEAR reader counts these over a block.
+inline bool isRotationLength(double length) { return (length > 1e-6) & (length <= std::numeric_limits<double>::max()); }
+
 using json = nlohmann::ordered_json;
 
 // What the file-system callbacks given to tinygltf may read: files of the input's folder (or
@@ -301,14 +305,14 @@ class AnimationReader {
       for (size_t i = 0; i < count; ++i) {
         const Quat value = quatFromXyzw(&xyzw[4 * i]);
         const double length = quatLength(value);
-        valid += (length > 1e-6) & (length <= std::numeric_limits<double>::max());  // not zero, finite
+        valid += isRotationLength(length);
         non_unit += std::fabs(length - 1.0) > kUnitQuaternionSlack;
         const double scale = 1 / length;  // one division, not four
         block[i] = Quat(value.w * scale, value.x * scale, value.y * scale, value.z * scale);
       }
       for (size_t i = 0; valid < count && i < count; ++i) {  // the first key that is not
         const double length = quatLength(quatFromXyzw(&xyzw[4 * i]));
-        if (!(length > 1e-6) || !std::isfinite(length)) return invalidInput(where + ".output", "key " + std::to_string(begin + i) + " is a zero or non-finite quaternion");
+        if (!isRotationLength(length)) return invalidInput(where + ".output", "key " + std::to_string(begin + i) + " is a zero or non-finite quaternion");
       }
       track.non_unit_keys += static_cast<int>(non_unit);
       if (signs != nullptr) signs->makeContinuous(block, count);
@@ -366,7 +370,7 @@ class AnimationReader {
         const double* base = &v[k * per_key * 4];
         const Quat value = quatFromXyzw(base + 4);
         const double length = quatLength(value);
-        if (!(length > 1e-6) || !std::isfinite(length)) {
+        if (!isRotationLength(length)) {
           return invalidInput(where + ".output", "key " + std::to_string(k) + " is a zero or non-finite quaternion");
         }
         if (std::fabs(length - 1.0) > kUnitQuaternionSlack) ++track.non_unit_keys;
