@@ -94,6 +94,7 @@ add_executable(rotkey
   src/cli/output.cpp
   src/cli/into.cpp
   src/cli/resample.cpp
+  src/cli/write_ahead.cpp
   src/cli/report.cpp
   src/cli/number_list.cpp
   src/cli/text.cpp

@@ -16,6 +16,7 @@ add_executable(rotkey_unit_tests
   unit/test_gltf_member_types.cpp
   unit/test_resample.cpp
   unit/test_shared_bytes.cpp
+  unit/test_pending_outputs.cpp
 )
 target_link_libraries(rotkey_unit_tests PRIVATE rotkey_io GTest::gtest_main)
 target_compile_definitions(rotkey_unit_tests PRIVATE ROTKEY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -69,6 +69,9 @@ struct ResampledTrack {
 // evenly spaced points an interval and the input keys. Translation, scale and weights are
 // sampled with their own interpolation and written linear (step stays step).
 ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid, const ResampleOptions& options);
+// The track resampleTrack makes of `track` with `method`, without keys: what a writer needs of
+// it before the keys are made.
+Track resampledShape(const Track& track, Method method);
 // The same for a track done with once resampled: its rotations become the curve's keys, made
 // sign-continuous where they are instead of in a copy. `track` keeps its other members and
 // loses its rotations. `continuous_signs`: given when a reader made the (LINEAR or STEP)

@@ -13,6 +13,7 @@
 #include "rotkey/express.hpp"
 #include "rotkey/resample.hpp"
 #include "validators.hpp"
+#include "write_ahead.hpp"
 
 namespace rotkey::cli {
 namespace {
@@ -155,6 +156,18 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
       shared_times[key] = {grid, std::move(floats).value()};
     }
   }
+  // A glTF file is written while the channels are resampled, laid out from what they will be
+  // unless resampling splits an interval: grid times, one key each.
+  std::unique_ptr<WriteAhead> ahead;
+  if (!encoded.empty() && !resample_options.tolerance_rad && method.value() != Method::kSource) {
+    Clip shapes;
+    std::vector<std::shared_ptr<const std::vector<float>>> times;
+    for (const Track& track : tracks) {
+      shapes.tracks.push_back(resampledShape(track, method.value()));
+      times.push_back(shared_times.at(animationKey(track)).floats);
+    }
+    ahead = WriteAhead::open(shapes, std::move(times), {options.output, output_format.value(), input.asset, choice.value().json, options.embed});
+  }
   std::atomic<size_t> next{0};
   auto work = [&]() {
     for (size_t n = next++; n < tracks.size(); n = next++) {
@@ -169,8 +182,8 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
       results[n] = resampleTrack(std::move(track), grids.at(animationKey(track)), resample_options, std::move(continuous_signs));
       if (!encoded.empty()) {
         Result<io::GltfKeys> keys = io::encodeGltfKeys(results[n].track, &shared_times.at(animationKey(track)));
-        if (keys.ok()) encoded[n] = std::move(keys).value();
-        else encode_errors[n] = keys.status();
+        if (!keys.ok()) encode_errors[n] = keys.status();
+        else if (ahead == nullptr || !ahead->put(n, results[n].track, keys.value())) encoded[n] = std::move(keys).value();
         results[n].track = emptyLike(results[n].track);  // its doubles are done with
       }
       track = emptyLike(track);  // the input's keys are done with: input and output are not both held
@@ -186,6 +199,16 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
     for (const Status& error : *errors) {
       if (!error.ok()) return reportError(input_name, error);  // the first channel's, whatever the threads did
     }
+  }
+
+  const bool written_ahead = ahead != nullptr && ahead->complete();
+  if (ahead != nullptr && !written_ahead) {  // the output is written as usual, with what was put
+    for (size_t n = 0; n < encoded.size(); ++n) {
+      Result<io::GltfKeys> keys = ahead->takeBack(n, std::move(encoded[n]));
+      if (!keys.ok()) return reportError("", keys.status());
+      encoded[n] = std::move(keys).value();
+    }
+    ahead.reset();  // and its temporaries
   }
 
   Clip output;
@@ -206,6 +229,14 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
     reports.push_back({&track, std::move(resampled.report)});
   }
 
+  if (written_ahead) {
+    for (const std::string& warning : ahead->warnings()) reportWarning(common, options.output, warning);
+    std::vector<io::OutputFile> more;
+    if (!options.report.empty()) more.push_back({options.report, reportJson(reports)});
+    Status written = ahead->commit(more);
+    if (!written.ok()) return reportError("", written);
+    return 0;
+  }
   OutputRequest request{options.output, output_format.value(), json_output ? nullptr : std::move(input.asset),
                         choice.value().json, options.embed};  // moved: the writer may release the input's buffers
   Warnings warnings;

@@ -395,12 +395,11 @@ ResampledTrack resampleValues(const Track& track, const std::vector<double>& gri
   ResampledTrack out;
   Track intended = track;
   if (method == Method::kStep) intended.interpolation = Interpolation::kStep;
-  out.track = emptyLike(track);
+  out.track = resampledShape(track, method);
   Track& t = out.track;
   t.times = grid;
   t.values.assign(grid.size() * track.width, 0.0);
   for (size_t k = 0; k < grid.size(); ++k) sampleValues(intended, snapToKey(track.times, grid[k]), &t.values[k * track.width]);
-  t.interpolation = intended.interpolation == Interpolation::kStep ? Interpolation::kStep : Interpolation::kLinear;
   out.report.keys_in = track.keyCount();
   out.report.keys_out = grid.size();
   return out;
@@ -677,9 +676,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
 
   // What a glTF player will show, measured against the intended curve at every dense key and
   // every check point.
-  Track result = emptyLike(track);
-  result.format = RotationFormat{Representation::kQuaternion, {}};
-  result.interpolation = step ? Interpolation::kStep : Interpolation::kSlerp;
+  Track result = resampledShape(track, options.method);  // step or slerp, as `step` says
   result.times = std::move(keys.times);
   result.rotations = std::move(keys.values);
   const bool slerp_played = result.interpolation == Interpolation::kSlerp;
@@ -707,6 +704,19 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
 }
 
 }  // namespace
+
+Track resampledShape(const Track& track, Method method) {
+  Track shape = emptyLike(track);
+  if (track.path == Path::kRotation) {
+    shape.format = RotationFormat{Representation::kQuaternion, {}};
+    shape.interpolation = interpolationOf(method, track) == Interpolation::kStep ? Interpolation::kStep : Interpolation::kSlerp;
+  } else {
+    // Values are sampled with their own interpolation and written linear; step stays step.
+    const bool step = method == Method::kStep || track.interpolation == Interpolation::kStep;
+    shape.interpolation = step ? Interpolation::kStep : Interpolation::kLinear;
+  }
+  return shape;
+}
 
 ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid, const ResampleOptions& options) {
   if (track.path != Path::kRotation) return resampleValues(track, grid, options.method);

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <tuple>
 
 namespace rotkey::io {
 namespace {
@@ -34,7 +35,24 @@ bool writeAll(int fd, const char* bytes, size_t size) {
 bool writeAll(int fd, const OutputFile& file) {
   if (!writeAll(fd, file.bytes.data(), file.bytes.size())) return false;
   for (const SharedBytes& piece : file.tail) {
+    if (piece.isPlace()) {  // only PendingOutputs fills places
+      errno = EINVAL;
+      return false;
+    }
     if (!writeAll(fd, reinterpret_cast<const char*>(piece.data()), piece.size())) return false;
+  }
+  return true;
+}
+
+bool writeAllAt(int fd, const char* bytes, size_t size, uint64_t offset) {
+  size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::pwrite(fd, bytes + done, size - done, static_cast<off_t>(offset + done));
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    done += static_cast<size_t>(n);
   }
   return true;
 }
@@ -123,20 +141,28 @@ Result<Target> resolveTarget(const std::string& path) {
   return Target{true, error ? path : real.string()};
 }
 
+// A new temporary file beside `target`, open for writing: its name and descriptor.
+Result<std::pair<std::string, int>> createTemporary(const std::string& target, const std::string& path) {
+  const std::filesystem::path final_path(target);
+  const std::filesystem::path folder = final_path.has_parent_path() ? final_path.parent_path() : ".";
+  std::string pattern = (folder / ("." + final_path.filename().string() + ".rotkey-XXXXXX")).string();
+  const int fd = ::mkstemp(pattern.data());
+  if (fd < 0) return outputError(path, std::strerror(errno));
+  // Match what a plain create would give (mkstemp makes 0600): 0666 less the umask.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
+  return std::make_pair(std::move(pattern), fd);
+}
+
 // Writes a temporary file beside `target` holding the whole output; returns its name. It is
 // not fsync'd: as compilers and gltfpack do, rotkey leaves flushing to the system (for an
 // 80 MB output the wait was as long as the resample). The rename still shows readers the old
 // file or the whole new one, never a part.
 Result<std::string> writeTemporary(const std::string& target, const OutputFile& file) {
-  const std::filesystem::path final_path(target);
-  const std::filesystem::path folder = final_path.has_parent_path() ? final_path.parent_path() : ".";
-  std::string pattern = (folder / ("." + final_path.filename().string() + ".rotkey-XXXXXX")).string();
-  const int fd = ::mkstemp(pattern.data());
-  if (fd < 0) return outputError(file.path, std::strerror(errno));
-  // Match what a plain create would give (mkstemp makes 0600): 0666 less the umask.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd, 0666 & ~mask);
+  Result<std::pair<std::string, int>> created = createTemporary(target, file.path);
+  if (!created.ok()) return created.status();
+  auto [pattern, fd] = std::move(created).value();
   const bool written = writeAll(fd, file);
   const int saved = errno;
   if (::close(fd) != 0 || !written) {
@@ -220,40 +246,103 @@ Result<SharedBytes> readInputShared(const std::string& path) {
   return SharedBytes(std::move(bytes).value());
 }
 
-Status writeOutputs(const std::vector<OutputFile>& files) {
-  std::vector<Target> targets;
+Status writeOutputs(const std::vector<OutputFile>& files) { return PendingOutputs().commit(files); }
+
+bool PendingOutputs::canWriteAhead(const std::string& path) {
+  Result<Target> target = resolveTarget(path);
+  return target.ok() && target.value().atomic;
+}
+
+Result<std::unique_ptr<PendingOutputs>> PendingOutputs::open(const std::vector<OutputFile>& files) {
+  std::unique_ptr<PendingOutputs> pending(new PendingOutputs());
   for (const OutputFile& file : files) {
+    Result<Target> target = resolveTarget(file.path);
+    if (!target.ok()) return target.status();
+    if (!target.value().atomic) return outputError(file.path, "a stream cannot be written ahead");
+    Result<std::pair<std::string, int>> created = createTemporary(target.value().path, file.path);
+    if (!created.ok()) return created.status();
+    File& out = pending->files_.emplace_back();
+    out.path = file.path;
+    out.target = target.value().path;
+    std::tie(out.temporary, out.fd) = std::move(created).value();
+    uint64_t offset = file.bytes.size();
+    for (const SharedBytes& piece : file.tail) {
+      out.offsets.push_back(offset);
+      out.sizes.push_back(piece.size());
+      out.filled.push_back(!piece.isPlace());
+      offset += piece.size();
+    }
+    // The places stay holes until filled; the file has its whole length from the start.
+    bool written = ::ftruncate(out.fd, static_cast<off_t>(offset)) == 0 && writeAllAt(out.fd, file.bytes.data(), file.bytes.size(), 0);
+    for (size_t p = 0; written && p < file.tail.size(); ++p) {
+      const SharedBytes& piece = file.tail[p];
+      if (!piece.isPlace()) written = writeAllAt(out.fd, reinterpret_cast<const char*>(piece.data()), piece.size(), out.offsets[p]);
+    }
+    if (!written) return outputError(file.path, std::strerror(errno));
+  }
+  return pending;
+}
+
+PendingOutputs::~PendingOutputs() {
+  for (const File& file : files_) {
+    if (file.fd >= 0) ::close(file.fd);
+    if (!file.temporary.empty()) ::unlink(file.temporary.c_str());
+  }
+}
+
+Status PendingOutputs::fill(size_t file, size_t piece, const void* bytes) {
+  File& out = files_.at(file);
+  if (!writeAllAt(out.fd, static_cast<const char*>(bytes), out.sizes.at(piece), out.offsets[piece])) {
+    return outputError(out.path, std::strerror(errno));
+  }
+  const std::lock_guard<std::mutex> lock(mutex_);
+  out.filled[piece] = 1;
+  return Status::success();
+}
+
+Result<std::vector<unsigned char>> PendingOutputs::readBack(size_t file, size_t piece) const {
+  const File& out = files_.at(file);
+  std::vector<unsigned char> bytes(out.sizes.at(piece));
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::pread(out.fd, bytes.data() + done, bytes.size() - done, static_cast<off_t>(out.offsets[piece] + done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return outputError(out.path, n < 0 ? std::strerror(errno) : "the file ended early");
+    done += static_cast<size_t>(n);
+  }
+  return bytes;
+}
+
+Status PendingOutputs::commit(const std::vector<OutputFile>& more) {
+  for (File& file : files_) {
+    const bool complete = std::all_of(file.filled.begin(), file.filled.end(), [](char filled) { return filled != 0; });
+    const int closed = ::close(file.fd);
+    file.fd = -1;
+    if (!complete) return outputError(file.path, "internal: a part was never written");
+    if (closed != 0) return outputError(file.path, std::strerror(errno));
+  }
+  std::vector<Target> targets;
+  for (const OutputFile& file : more) {
     Result<Target> target = resolveTarget(file.path);
     if (!target.ok()) return target.status();
     targets.push_back(std::move(target).value());
   }
-  std::vector<std::string> temporaries(files.size());
-  auto discard = [&temporaries]() {
-    for (const std::string& t : temporaries) {
-      if (!t.empty()) ::unlink(t.c_str());
-    }
-  };
-  for (size_t n = 0; n < files.size(); ++n) {
+  for (size_t n = 0; n < more.size(); ++n) {
     if (!targets[n].atomic) continue;
-    Result<std::string> temporary = writeTemporary(targets[n].path, files[n]);
-    if (!temporary.ok()) {
-      discard();
-      return temporary.status();
-    }
-    temporaries[n] = std::move(temporary).value();
+    Result<std::string> temporary = writeTemporary(targets[n].path, more[n]);
+    if (!temporary.ok()) return temporary.status();  // the destructor removes the others
+    File& file = files_.emplace_back();
+    file.path = more[n].path;
+    file.target = targets[n].path;
+    file.temporary = std::move(temporary).value();
   }
-  for (size_t n = 0; n < files.size(); ++n) {
-    if (temporaries[n].empty()) continue;
-    if (::rename(temporaries[n].c_str(), targets[n].path.c_str()) != 0) {
-      const Status s = outputError(files[n].path, std::strerror(errno));
-      discard();
-      return s;
-    }
-    temporaries[n].clear();
+  for (File& file : files_) {
+    if (::rename(file.temporary.c_str(), file.target.c_str()) != 0) return outputError(file.path, std::strerror(errno));
+    file.temporary.clear();
   }
-  for (size_t n = 0; n < files.size(); ++n) {
+  for (size_t n = 0; n < more.size(); ++n) {
     if (targets[n].atomic) continue;
-    Status written = writeStream(targets[n].path, files[n]);
+    Status written = writeStream(targets[n].path, more[n]);
     if (!written.ok()) return written;
   }
   return Status::success();

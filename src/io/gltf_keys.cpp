@@ -20,6 +20,26 @@ Result<std::shared_ptr<const std::vector<float>>> encodeGltfTimes(const std::vec
   return std::shared_ptr<const std::vector<float>>(std::move(floats));
 }
 
+uint64_t hashGltfTimes(const std::vector<float>& times) {
+  // 0 and −0 compare equal, so both hash as 0 (times are never NaN).
+  auto bits = [](float t) {
+    uint32_t b = 0;
+    std::memcpy(&b, &t, sizeof b);
+    return t != 0 ? b : 0u;
+  };
+  // Four interleaved FNV-1a streams, so that each multiply need not wait for the one before.
+  constexpr uint64_t kBasis = 1469598103934665603ull, kPrime = 1099511628211ull;
+  uint64_t lanes[4] = {kBasis, kBasis ^ 1, kBasis ^ 2, kBasis ^ 3};
+  size_t k = 0;
+  for (; k + 4 <= times.size(); k += 4) {
+    for (int lane = 0; lane < 4; ++lane) lanes[lane] = (lanes[lane] ^ bits(times[k + lane])) * kPrime;
+  }
+  for (; k < times.size(); ++k) lanes[0] = (lanes[0] ^ bits(times[k])) * kPrime;
+  uint64_t hash = times.size();
+  for (uint64_t lane : lanes) hash = (hash ^ lane) * kPrime;
+  return hash | 1;  // never 0, which says "not known" (GltfKeys::times_hash)
+}
+
 namespace {
 
 // a == b, mostly by comparing bytes: times that are the same are the same doubles, but for
@@ -39,6 +59,7 @@ Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* share
     Result<std::shared_ptr<const std::vector<float>>> times = encodeGltfTimes(track.times, "\"" + track.target + "\" " + pathName(track.path));
     if (!times.ok()) return times.status();
     keys.times = std::move(times).value();
+    keys.times_hash = hashGltfTimes(*keys.times);  // while they are in cache
   }
   const bool cubic = track.interpolation == Interpolation::kCubicSpline;
   if (track.path == Path::kRotation) {

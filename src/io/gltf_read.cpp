@@ -218,6 +218,14 @@ class AnimationReader {
   }
   std::map<std::string, size_t> name_counts_;
 
+  // Numbers per key of a channel's values: 4 for rotations, 3 for translation and scale, and
+  // for weights the morph target count of the node's mesh (0 if it has none).
+  size_t widthOf(const Track& track) const {
+    if (track.path == Path::kRotation) return 4;
+    if (track.path != Path::kWeights) return 3;
+    return static_cast<size_t>(std::max(0, morphTargetCount(document_, static_cast<size_t>(track.node))));
+  }
+
   Status readSampler(const json& sampler, const std::string& where, Track& track) {
     const std::string interpolation = sampler.value("interpolation", "LINEAR");
     bool known = false;
@@ -240,6 +248,7 @@ class AnimationReader {
         track.times.clear();
       }
       if (time_spans_ != nullptr) time_spans_->emplace_back(first, last);
+      if (track.path != Path::kRotation) track.width = static_cast<int>(widthOf(track));  // for the output's layout
       return Status::success();
     }
     Status read = readTimes(times, where, track);
@@ -339,12 +348,10 @@ class AnimationReader {
                   : readAccessor(document_, buffers_, output_index, where + ".output", type, {kFloat});
     if (!output.ok()) return output.status();
     const size_t per_key = cubic ? 3 : 1;
-    size_t width = rotation ? 4 : (weights ? 0 : 3);
+    const size_t width = widthOf(track);
     const size_t elements = output.value().count;
     if (weights) {
-      const int targets = morphTargetCount(document_, static_cast<size_t>(track.node));
-      if (targets <= 0) return invalidInput(where + ".output", "node " + std::to_string(track.node) + " has no mesh with morph targets for a weights channel");
-      width = static_cast<size_t>(targets);
+      if (width == 0) return invalidInput(where + ".output", "node " + std::to_string(track.node) + " has no mesh with morph targets for a weights channel");
       if (elements != keys * per_key * width) {
         return invalidInput(where + ".output", "accessor has " + std::to_string(elements) + " elements, expected " + std::to_string(keys * per_key * width) + " (" + std::to_string(keys) + " keys x " + std::to_string(width) + " morph targets" + (cubic ? " x 3 for CUBICSPLINE)" : ")"));
       }

@@ -40,6 +40,7 @@ class BinaryBuilder {
     return addView(SharedBytes(std::vector<unsigned char>(begin, begin + size)));
   }
   size_t size() const { return size_; }
+  size_t lastPiece() const { return pieces_.size() - 1; }
   void align() {
     if (size_ % 4 == 0) return;
     const size_t padding = 4 - size_ % 4;
@@ -106,9 +107,10 @@ class Writer {
  public:
   // `keys`: each track's, encoded already; empty to encode them here.
   // `owned_base`: `base` when the writer shares its ownership and may release its buffers.
+  // `places`: where each track's later values go, when some are (GltfKeys::values_later).
   Writer(const Clip& clip, std::vector<GltfKeys> keys, const GltfAsset* base, std::shared_ptr<GltfAsset> owned_base,
-         const GltfWriteOptions& options, Warnings* warnings)
-      : clip_(clip), keys_(std::move(keys)), base_(base), owned_base_(std::move(owned_base)), options_(options), warnings_(warnings) {}
+         const GltfWriteOptions& options, Warnings* warnings, std::vector<std::optional<GltfPlace>>* places = nullptr)
+      : clip_(clip), keys_(std::move(keys)), base_(base), owned_base_(std::move(owned_base)), options_(options), warnings_(warnings), places_(places) {}
 
   Result<std::vector<OutputFile>> write() {
     if (base_ != nullptr) {
@@ -136,6 +138,7 @@ class Writer {
   std::shared_ptr<GltfAsset> owned_base_;
   const GltfWriteOptions& options_;
   Warnings* warnings_;
+  std::vector<std::optional<GltfPlace>>* places_;
   json document_;
   BinaryBuilder binary_;
   json accessors_ = json::array();
@@ -321,7 +324,7 @@ class Writer {
   }
 
   // An accessor over float32 data, appended to the binary as it is.
-  size_t addFloatAccessor(std::shared_ptr<const std::vector<float>> floats, int components, const char* type, bool with_bounds) {
+  size_t addFloatAccessor(std::shared_ptr<const std::vector<float>> floats, int components, const char* type) {
     const std::vector<float>& data = *floats;
     json accessor = json::object();
     accessor["bufferView"] = views_.size();
@@ -330,17 +333,27 @@ class Writer {
     accessor["componentType"] = kFloat;
     accessor["count"] = data.size() / components;
     accessor["type"] = type;
-    if (with_bounds) {
-      json min = json::array(), max = json::array();
-      for (int c = 0; c < components; ++c) {
-        float lo = data[c], hi = data[c];
-        for (size_t k = c; k < data.size(); k += components) lo = std::min(lo, data[k]), hi = std::max(hi, data[k]);
-        min.push_back(static_cast<double>(lo));
-        max.push_back(static_cast<double>(hi));
-      }
-      accessor["min"] = min;
-      accessor["max"] = max;
-    }
+    accessors_.push_back(accessor);
+    return accessors_.size() - 1;
+  }
+
+  // An accessor over times, with the bounds glTF asks of them: its ends, as times increase
+  // strictly (encodeGltfTimes refuses others).
+  size_t addTimesAccessor(const std::shared_ptr<const std::vector<float>>& times) {
+    const size_t index = addFloatAccessor(times, 1, "SCALAR");
+    accessors_[index]["min"] = json::array({static_cast<double>(times->front())});
+    accessors_[index]["max"] = json::array({static_cast<double>(times->back())});
+    return index;
+  }
+
+  // An accessor over `floats` float32 values that come later: a place in the binary.
+  size_t addPlaceAccessor(size_t floats, int components, const char* type) {
+    json accessor = json::object();
+    accessor["bufferView"] = views_.size();
+    views_.push_back(binary_.addView(SharedBytes::placeFor(floats * sizeof(float))));
+    accessor["componentType"] = kFloat;
+    accessor["count"] = floats / components;
+    accessor["type"] = type;
     accessors_.push_back(accessor);
     return accessors_.size() - 1;
   }
@@ -348,25 +361,16 @@ class Writer {
   // One accessor for each distinct list of times: found by the shared list's address first,
   // which spares comparing a long grid once per channel, then by a hash of its content, so
   // that lists which differ late are not compared from the start again and again.
-  size_t timesAccessor(const std::shared_ptr<const std::vector<float>>& times) {
+  // `hash`: hashGltfTimes(*times) if known, else 0.
+  size_t timesAccessor(const std::shared_ptr<const std::vector<float>>& times, uint64_t hash) {
     if (auto it = times_by_address_.find(times.get()); it != times_by_address_.end()) return it->second;
-    std::vector<std::pair<const std::vector<float>*, size_t>>& same_hash = times_by_hash_[hashTimes(*times)];
+    std::vector<std::pair<const std::vector<float>*, size_t>>& same_hash = times_by_hash_[hash != 0 ? hash : hashGltfTimes(*times)];
     auto it = std::find_if(same_hash.begin(), same_hash.end(), [&](const auto& entry) { return *entry.first == *times; });
-    const size_t index = it != same_hash.end() ? it->second : addFloatAccessor(times, 1, "SCALAR", true);
+    const size_t index = it != same_hash.end() ? it->second : addTimesAccessor(times);
     if (it == same_hash.end()) same_hash.emplace_back(times.get(), index);
     times_by_address_.emplace(times.get(), index);
     times_held_.push_back(times);  // its address stays its own while it is a key
     return index;
-  }
-  // Equal lists hash alike: 0 and −0 compare equal, so both hash as 0 (times are never NaN).
-  static uint64_t hashTimes(const std::vector<float>& times) {
-    uint64_t hash = 1469598103934665603ull;
-    for (float t : times) {
-      uint32_t bits = 0;
-      if (t != 0) std::memcpy(&bits, &t, sizeof bits);
-      hash = (hash ^ bits) * 1099511628211ull;
-    }
-    return hash;
   }
   std::map<const std::vector<float>*, size_t> times_by_address_;
   std::unordered_map<uint64_t, std::vector<std::pair<const std::vector<float>*, size_t>>> times_by_hash_;
@@ -389,13 +393,24 @@ class Writer {
         }
         Result<GltfKeys> keys = takeKeys(static_cast<size_t>(track - clip_.tracks.data()));
         if (!keys.ok()) return keys.status();
-        const size_t input = timesAccessor(keys.value().times);
+        const size_t input = timesAccessor(keys.value().times, keys.value().times_hash);
         const char* type = track->path == Path::kRotation ? "VEC4" : (track->path == Path::kWeights ? "SCALAR" : "VEC3");
         const int components = track->path == Path::kRotation ? 4 : (track->path == Path::kWeights ? 1 : 3);
-        auto values = std::make_shared<const std::vector<float>>(std::move(keys.value().values));
-        const size_t output = addFloatAccessor(std::move(values), components, type, false);
+        const size_t track_index = static_cast<size_t>(track - clip_.tracks.data());
+        size_t output = 0;
+        if (keys.value().values_later > 0) {
+          // Its binary is the first output file's tail (files()), written as pieces unless embedded.
+          if (places_ == nullptr || (!options_.binary && (options_.embed || options_.output_path == "-"))) {
+            return Status{Code::kUsage, "", "internal: later values for an output whose binary is not written as pieces"};
+          }
+          output = addPlaceAccessor(keys.value().values_later, components, type);
+          (*places_)[track_index] = GltfPlace{0, binary_.lastPiece()};
+        } else {
+          auto values = std::make_shared<const std::vector<float>>(std::move(keys.value().values));
+          output = addFloatAccessor(std::move(values), components, type);
+        }
         json sampler = {{"input", input}, {"interpolation", interpolation}, {"output", output}};
-        json channel = {{"sampler", samplers.size()}, {"target", {{"node", track_nodes_[track - clip_.tracks.data()]}, {"path", pathName(track->path)}}}};
+        json channel = {{"sampler", samplers.size()}, {"target", {{"node", track_nodes_[track_index]}, {"path", pathName(track->path)}}}};
         if (a.source != nullptr && track->source_animation == a.source_index && track->source_channel >= 0) {
           copyExtras((*a.source)["channels"][track->source_channel], channel);
           const json& original_channel = (*a.source)["channels"][track->source_channel];
@@ -500,10 +515,17 @@ Result<std::vector<OutputFile>> writeGltf(const Clip& clip, const GltfAsset* bas
 }
 
 Result<std::vector<OutputFile>> writeGltf(const Clip& clip, std::vector<GltfKeys> keys, std::shared_ptr<GltfAsset> base,
-                                          const GltfWriteOptions& options, Warnings* warnings) {
+                                          const GltfWriteOptions& options, Warnings* warnings,
+                                          std::vector<std::optional<GltfPlace>>* places) {
   if (keys.size() != clip.tracks.size()) return Status{Code::kUsage, "", "internal: writeGltf got keys for " + std::to_string(keys.size()) + " of " + std::to_string(clip.tracks.size()) + " tracks"};
+  if (places != nullptr) places->assign(clip.tracks.size(), std::nullopt);
   const GltfAsset* raw = base.get();
-  return Writer(clip, std::move(keys), raw, std::move(base), options, warnings).write();
+  return Writer(clip, std::move(keys), raw, std::move(base), options, warnings, places).write();
+}
+
+bool sameGltfChannel(const Track& a, const Track& b) {
+  return a.target == b.target && a.node == b.node && a.animation == b.animation && a.source_animation == b.source_animation &&
+         a.source_channel == b.source_channel && a.path == b.path && a.interpolation == b.interpolation;
 }
 
 Status bindTracksToNodes(Clip& clip, const GltfAsset& asset) {

@@ -1,14 +1,17 @@
 """Where outputs go and what may not happen to them: files are replaced atomically (through
 symlinks), streams and devices are written in place, a full disk or a folder rotkey may not write
 is exit 4 with nothing left behind, and standard output that is the input is refused."""
+import base64
+import json
 import os
 import shutil
 import subprocess
 import tempfile
 
+import numpy as np
 import pytest
 
-from rotkey_test_support import ROTKEY, SOURCE_DIR, run
+from rotkey_test_support import ROTKEY, SOURCE_DIR, assert_no_new_errors, run, validate
 
 SAMPLE = os.path.join(SOURCE_DIR, "samples", "wave.json")
 NOBODY = 65534
@@ -123,3 +126,50 @@ def test_resample_writes_neither_output_nor_report_when_one_fails(tmp_path):
     assert code == 4
     assert err == f"rotkey: error: cannot write {tmp_path / 'missing' / 'report.json'}: No such file or directory\n"
     assert os.listdir(tmp_path) == []
+
+
+def clip_with_half_turns(path, half_turns):
+    """A glTF of one node per entry of half_turns, each turning about z over 41 keys at 10 Hz,
+    and by 179.5° between keys 20 and 21 where its entry is True: resampling at 10 fps splits
+    that interval, so the channel gets more keys than the grid. Node 0 also moves."""
+    from gltf_builder import Builder
+    builder = Builder([f"n{n}" for n in range(len(half_turns))])
+    times = builder.accessor(np.arange(41) / 10.0, with_bounds=True)
+    for node, half_turn in enumerate(half_turns):
+        angles = np.arange(41) * 0.05 + node + np.where(np.arange(41) > 20, np.radians(179.5) - 0.05 if half_turn else 0.0, 0.0)
+        rotations = np.column_stack([np.zeros(41), np.zeros(41), np.sin(angles / 2), np.cos(angles / 2)])
+        builder.channel(node, "rotation", times, builder.accessor(rotations))
+    builder.channel(0, "translation", times, builder.accessor(np.column_stack([np.arange(41.0), np.zeros(41), np.ones(41)])))
+    return builder.finish(path)
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+@pytest.mark.parametrize("half_turns", [(False, False, False), (False, True, False), (True, False, True)])
+def test_a_file_written_while_its_channels_are_resampled_is_what_standard_output_gets(tmp_path, half_turns, threads):
+    # A file is laid out before the work and each channel written into it as it is done,
+    # unless a channel comes out otherwise (a split interval): then the channels already
+    # written are read back and the file is written after all. Standard output is always
+    # written after the work. Both must give the same bytes.
+    source = clip_with_half_turns(tmp_path / "in.gltf", half_turns)
+    args = ["resample", source, "--fps", "10", "--method", "slerp", "--threads", threads]
+    code, streamed, err = run(*args, "-o", "-", "--to", "glb")
+    assert code == 0, err
+    code, _, err = run(*args, "-o", tmp_path / "out.glb", "--report", tmp_path / "report.json")
+    assert code == 0, err
+    assert open(tmp_path / "out.glb", "rb").read() == streamed
+    splits = [c["segments_split"] for c in json.load(open(tmp_path / "report.json"))["channels"] if c["path"] == "rotation"]
+    assert splits == [1 if h else 0 for h in half_turns]
+    # A .gltf with its .bin beside it: the same document, the binary in the .bin.
+    code, embedded, err = run(*args, "-o", "-", "--to", "gltf")
+    assert code == 0, err
+    code, _, err = run(*args, "-o", tmp_path / "out.gltf")
+    assert code == 0, err
+    document, expected = json.load(open(tmp_path / "out.gltf")), json.loads(embedded)
+    assert document["buffers"][0].pop("uri") == "out.bin"
+    binary = base64.b64decode(expected["buffers"][0].pop("uri").split(",", 1)[1])
+    assert document == expected
+    assert open(tmp_path / "out.bin", "rb").read() == binary
+    assert sorted(os.listdir(tmp_path)) == ["in.gltf", "out.bin", "out.glb", "out.gltf", "report.json"]
+    reports = validate(tmp_path / "out.glb", tmp_path / "out.gltf")
+    for report in reports.values():
+        assert_no_new_errors(report)

@@ -1,6 +1,9 @@
 // Reading inputs and writing outputs: whole files, standard input and output, atomic writes.
 #pragma once
 
+#include <cstdint>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -24,6 +27,7 @@ struct OutputFile {
   std::string path;
   std::string bytes;
   // Written after bytes, piece by piece: a GLB's BIN chunk, as the encoded keys it is made of.
+  // Only PendingOutputs takes pieces that are places for later bytes (SharedBytes::placeFor).
   std::vector<SharedBytes> tail = {};
 };
 
@@ -33,6 +37,47 @@ struct OutputFile {
 // streams (pipes, devices such as /dev/null) are written in place after that. Errors:
 // kOutputFailed with the path and the system's reason.
 Status writeOutputs(const std::vector<OutputFile>& files);
+
+// Outputs written ahead of some of their bytes, so that a big output goes to the file while it
+// is made rather than after: each file goes to its temporary at once, but for its tail pieces
+// that are places, which fill() writes in, from any thread, as their bytes are made. commit()
+// then writes further files and renames all into place as writeOutputs does. Until it has, no
+// output is created or changed; destruction without commit() removes the temporaries.
+class PendingOutputs {
+ public:
+  // Whether `path` names a file that is replaced atomically (a regular file, or none yet),
+  // which alone can be written ahead; a stream is written in order, after the work.
+  static bool canWriteAhead(const std::string& path);
+  // Errors: kOutputFailed, as writeOutputs', and for a path canWriteAhead refuses.
+  static Result<std::unique_ptr<PendingOutputs>> open(const std::vector<OutputFile>& files);
+  ~PendingOutputs();
+  PendingOutputs(const PendingOutputs&) = delete;
+  PendingOutputs& operator=(const PendingOutputs&) = delete;
+
+  // Writes the place that is tail piece `piece` of file `file` with its size's bytes from
+  // `bytes`. Errors: kOutputFailed with the path and the system's reason.
+  Status fill(size_t file, size_t piece, const void* bytes);
+  // The bytes filled into that place, read back, for a caller that will write them otherwise.
+  Result<std::vector<unsigned char>> readBack(size_t file, size_t piece) const;
+  // Writes `more` as writeOutputs does, then renames every temporary into place. Errors:
+  // kOutputFailed, also for a place never filled (then nothing is renamed).
+  Status commit(const std::vector<OutputFile>& more);
+
+ private:
+  struct File {
+    std::string path;       // as given, for messages
+    std::string target;     // the file to replace
+    std::string temporary;  // beside it, removed unless renamed
+    int fd = -1;
+    std::vector<uint64_t> offsets;  // of each tail piece in the file
+    std::vector<size_t> sizes;
+    std::vector<char> filled;       // of each place, under mutex_
+  };
+  PendingOutputs() = default;  // none pending: commit() is writeOutputs
+  friend Status writeOutputs(const std::vector<OutputFile>& files);
+  std::vector<File> files_;
+  mutable std::mutex mutex_;
+};
 
 // Refuses (kOutputFailed) when one of `outputs` is "-" and standard output is a regular file
 // that is also one of `inputs` ("-" = standard input): `rotkey convert a.json -o - >> a.json`

@@ -5,6 +5,7 @@
 // extensions and extras survive, and the bytes of replaced animation data are dropped.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -81,6 +82,17 @@ Result<std::vector<OutputFile>> writeGltf(const Clip& clip, const GltfAsset* bas
 struct GltfKeys {
   std::shared_ptr<const std::vector<float>> times;
   std::vector<float> values;
+  // Instead of values: how many floats of them come later. The writer leaves a place for them
+  // in the output's binary (SharedBytes::placeFor), to be filled through PendingOutputs.
+  size_t values_later = 0;
+  // hashGltfTimes(*times), where the encoder made the times (and had them in cache); else 0.
+  uint64_t times_hash = 0;
+};
+// Where the writer left the place of a track's later values: tail piece `piece` of output file
+// `file` (the GLB, or the .bin beside a .gltf).
+struct GltfPlace {
+  size_t file = 0;
+  size_t piece = 0;
 };
 // Times several tracks have, encoded once: `seconds` and their float32 values.
 struct SharedGltfTimes {
@@ -89,15 +101,25 @@ struct SharedGltfTimes {
 };
 // `shared`: times to take instead of encoding the track's own when they are the same.
 Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared = nullptr);
-// The float32 times of `seconds` for the track named `name`. Errors: two times float32 merges.
+// A hash of float32 times, equal for lists that compare equal (0 and −0 alike); never 0.
+uint64_t hashGltfTimes(const std::vector<float>& times);
+// The float32 times of `seconds` for the track named `name`, strictly increasing. Errors: two
+// times float32 merges.
 Result<std::shared_ptr<const std::vector<float>>> encodeGltfTimes(const std::vector<double>& seconds, const std::string& name);
 
 // writeGltf for tracks whose keys are encoded already: keys[n] are those of clip.tracks[n] (whose
 // own key vectors may then be empty). They become the output's binary as they are. When the
 // writer is `base`'s only owner, it also releases the asset's buffers once it has copied what
-// the output keeps of them: then input and output are not both held in full.
+// the output keeps of them: then input and output are not both held in full. `places`, when
+// given, gets each track's GltfPlace (tracks whose values are not later get none); later
+// values need a binary that is written as pieces (a GLB, or a .gltf with a .bin).
 Result<std::vector<OutputFile>> writeGltf(const Clip& clip, std::vector<GltfKeys> keys, std::shared_ptr<GltfAsset> base,
-                                          const GltfWriteOptions& options, Warnings* warnings);
+                                          const GltfWriteOptions& options, Warnings* warnings,
+                                          std::vector<std::optional<GltfPlace>>* places = nullptr);
+
+// Whether writeGltf writes the channels of `a` and `b` alike but for their keys: it compares all
+// that the writer reads of a track besides them.
+bool sameGltfChannel(const Track& a, const Track& b);
 
 // For --into: gives every track whose target is a name the index of the node with that name.
 // Errors: targets that name no node (all listed), names shared by several nodes.

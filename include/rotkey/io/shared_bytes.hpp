@@ -41,8 +41,12 @@ class SharedBytes {
   SharedBytes(std::shared_ptr<const void> owner, const unsigned char* data, size_t size, std::shared_ptr<PageRelease> release = nullptr)
       : owner_(std::move(owner)), data_(data), size_(size), release_(std::move(release)) {}
 
+  // A place for `size` bytes that come later (PendingOutputs): it has no data.
+  static SharedBytes placeFor(size_t size) { return {nullptr, nullptr, size}; }
+
   const unsigned char* data() const { return data_; }
   size_t size() const { return size_; }
+  bool isPlace() const { return data_ == nullptr && size_ > 0; }
   // [offset, offset + size), which the caller has checked lies inside.
   SharedBytes view(size_t offset, size_t size) const { return {owner_, data_ + offset, size, release_}; }
   // Says [begin, begin + size) is read for now: of a mapped file, the whole pages inside leave
