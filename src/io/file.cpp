@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <random>
 #include <tuple>
 
 namespace rotkey::io {
@@ -155,6 +156,33 @@ Result<std::pair<std::string, int>> createTemporary(const std::string& target, c
   return std::make_pair(std::move(pattern), fd);
 }
 
+// A file without a name in `target`'s folder, open for writing: an output written during the
+// whole run, if the run is killed, then goes with the process instead of staying behind. -1
+// where the file system has no such files, or where it could not be named later (no /proc).
+int createUnnamed(const std::string& target) {
+  if (::access("/proc/self/fd", X_OK) != 0) return -1;
+  const std::filesystem::path final_path(target);
+  const std::string folder = final_path.has_parent_path() ? final_path.parent_path().string() : ".";
+  return ::open(folder.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0666);  // less the umask, as a plain create
+}
+
+// Links the unnamed file `fd` into `target`'s folder under a temporary name, and returns it.
+Result<std::string> nameUnnamed(int fd, const std::string& target, const std::string& path) {
+  const std::filesystem::path final_path(target);
+  const std::filesystem::path folder = final_path.has_parent_path() ? final_path.parent_path() : ".";
+  const std::string proc = "/proc/self/fd/" + std::to_string(fd);
+  static constexpr char kLetters[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+  std::random_device random;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::string suffix(6, 'a');
+    for (char& c : suffix) c = kLetters[random() % (sizeof(kLetters) - 1)];
+    const std::string name = (folder / ("." + final_path.filename().string() + ".rotkey-" + suffix)).string();
+    if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) == 0) return name;
+    if (errno != EEXIST) break;
+  }
+  return outputError(path, std::strerror(errno));
+}
+
 // Writes a temporary file beside `target` holding the whole output; returns its name. It is
 // not fsync'd: as compilers and gltfpack do, rotkey leaves flushing to the system (for an
 // 80 MB output the wait was as long as the resample). The rename still shows readers the old
@@ -259,12 +287,15 @@ Result<std::unique_ptr<PendingOutputs>> PendingOutputs::open(const std::vector<O
     Result<Target> target = resolveTarget(file.path);
     if (!target.ok()) return target.status();
     if (!target.value().atomic) return outputError(file.path, "a stream cannot be written ahead");
-    Result<std::pair<std::string, int>> created = createTemporary(target.value().path, file.path);
-    if (!created.ok()) return created.status();
     File& out = pending->files_.emplace_back();
     out.path = file.path;
     out.target = target.value().path;
-    std::tie(out.temporary, out.fd) = std::move(created).value();
+    out.fd = createUnnamed(out.target);
+    if (out.fd < 0) {
+      Result<std::pair<std::string, int>> created = createTemporary(out.target, file.path);
+      if (!created.ok()) return created.status();
+      std::tie(out.temporary, out.fd) = std::move(created).value();
+    }
     uint64_t offset = file.bytes.size();
     for (const SharedBytes& piece : file.tail) {
       out.offsets.push_back(offset);
@@ -316,9 +347,14 @@ Result<std::vector<unsigned char>> PendingOutputs::readBack(size_t file, size_t 
 Status PendingOutputs::commit(const std::vector<OutputFile>& more) {
   for (File& file : files_) {
     const bool complete = std::all_of(file.filled.begin(), file.filled.end(), [](char filled) { return filled != 0; });
+    if (!complete) return outputError(file.path, "internal: a part was never written");
+    if (file.temporary.empty()) {  // unnamed till now
+      Result<std::string> named = nameUnnamed(file.fd, file.target, file.path);
+      if (!named.ok()) return named.status();
+      file.temporary = std::move(named).value();
+    }
     const int closed = ::close(file.fd);
     file.fd = -1;
-    if (!complete) return outputError(file.path, "internal: a part was never written");
     if (closed != 0) return outputError(file.path, std::strerror(errno));
   }
   std::vector<Target> targets;

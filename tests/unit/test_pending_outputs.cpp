@@ -1,5 +1,5 @@
 // Outputs written ahead of some of their bytes (PendingOutputs): the places are filled from any
-// thread, in any order; only commit() shows the files, with what writeOutputs would write; an
+// thread, in any order; only commit() names the files, with what writeOutputs would write; an
 // output not committed, or with a place never filled, creates or changes nothing.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -54,8 +54,7 @@ TEST_F(PendingOutputsTest, FillsItsPlacesFromAnyThreadAndCommitsThemWithFurtherF
   Result<std::unique_ptr<PendingOutputs>> pending = PendingOutputs::open({withPlaces("out.glb")});
   ASSERT_TRUE(pending.ok()) << pending.status().message;
   PendingOutputs& outputs = *pending.value();
-  EXPECT_EQ(namesIn(folder_).size(), 1u);  // its temporary, under another name
-  EXPECT_FALSE(fs::exists(folder_ / "out.glb"));
+  EXPECT_TRUE(namesIn(folder_).empty());  // no name till commit (O_TMPFILE): a killed run leaves nothing
   // The later place first, from another thread.
   std::thread other([&]() { EXPECT_TRUE(outputs.fill(0, 3, "XYZ").ok()); });
   other.join();

@@ -42,7 +42,9 @@ Status writeOutputs(const std::vector<OutputFile>& files);
 // is made rather than after: each file goes to its temporary at once, but for its tail pieces
 // that are places, which fill() writes in, from any thread, as their bytes are made. commit()
 // then writes further files and renames all into place as writeOutputs does. Until it has, no
-// output is created or changed; destruction without commit() removes the temporaries.
+// output is created or changed, and the files have no name where the system allows (Linux's
+// O_TMPFILE): a run killed before then leaves nothing behind. Destruction without commit()
+// removes them.
 class PendingOutputs {
  public:
   // Whether `path` names a file that is replaced atomically (a regular file, or none yet),
@@ -67,7 +69,7 @@ class PendingOutputs {
   struct File {
     std::string path;       // as given, for messages
     std::string target;     // the file to replace
-    std::string temporary;  // beside it, removed unless renamed
+    std::string temporary;  // beside it, removed unless renamed; empty while it has no name
     int fd = -1;
     std::vector<uint64_t> offsets;  // of each tail piece in the file
     std::vector<size_t> sizes;
