@@ -129,7 +129,9 @@ bool readAndWrite(const std::vector<unsigned char>& bytes, bool binary_file, con
       const int width = track.width;  // known before the keys, for an output laid out ahead of them
       Status keys = readDeferredKeys(*deferred.value().asset, track);
       EXPECT_TRUE(keys.ok()) << what << ": " << keys.where << ": " << keys.message;
-      if (keys.ok()) EXPECT_EQ(width, track.width) << what << ": " << pathName(track.path);
+      if (keys.ok()) {
+        EXPECT_EQ(width, track.width) << what << ": " << pathName(track.path);
+      }
     }
   }
   Warnings warnings;
