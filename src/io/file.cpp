@@ -142,11 +142,20 @@ Result<Target> resolveTarget(const std::string& path) {
   return Target{true, error ? path : real.string()};
 }
 
+// The folder `target` is in.
+std::filesystem::path folderOf(const std::string& target) {
+  const std::filesystem::path final_path(target);
+  return final_path.has_parent_path() ? final_path.parent_path() : ".";
+}
+
+// How the names of temporaries beside `target` begin: FOLDER/.NAME.rotkey-
+std::string temporaryPrefix(const std::string& target) {
+  return (folderOf(target) / ("." + std::filesystem::path(target).filename().string() + ".rotkey-")).string();
+}
+
 // A new temporary file beside `target`, open for writing: its name and descriptor.
 Result<std::pair<std::string, int>> createTemporary(const std::string& target, const std::string& path) {
-  const std::filesystem::path final_path(target);
-  const std::filesystem::path folder = final_path.has_parent_path() ? final_path.parent_path() : ".";
-  std::string pattern = (folder / ("." + final_path.filename().string() + ".rotkey-XXXXXX")).string();
+  std::string pattern = temporaryPrefix(target) + "XXXXXX";
   const int fd = ::mkstemp(pattern.data());
   if (fd < 0) return outputError(path, std::strerror(errno));
   // Match what a plain create would give (mkstemp makes 0600): 0666 less the umask.
@@ -161,22 +170,18 @@ Result<std::pair<std::string, int>> createTemporary(const std::string& target, c
 // where the file system has no such files, or where it could not be named later (no /proc).
 int createUnnamed(const std::string& target) {
   if (::access("/proc/self/fd", X_OK) != 0) return -1;
-  const std::filesystem::path final_path(target);
-  const std::string folder = final_path.has_parent_path() ? final_path.parent_path().string() : ".";
-  return ::open(folder.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0666);  // less the umask, as a plain create
+  return ::open(folderOf(target).c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0666);  // less the umask, as a plain create
 }
 
 // Links the unnamed file `fd` into `target`'s folder under a temporary name, and returns it.
 Result<std::string> nameUnnamed(int fd, const std::string& target, const std::string& path) {
-  const std::filesystem::path final_path(target);
-  const std::filesystem::path folder = final_path.has_parent_path() ? final_path.parent_path() : ".";
   const std::string proc = "/proc/self/fd/" + std::to_string(fd);
   static constexpr char kLetters[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
   std::random_device random;
   for (int attempt = 0; attempt < 100; ++attempt) {
     std::string suffix(6, 'a');
     for (char& c : suffix) c = kLetters[random() % (sizeof(kLetters) - 1)];
-    const std::string name = (folder / ("." + final_path.filename().string() + ".rotkey-" + suffix)).string();
+    const std::string name = temporaryPrefix(target) + suffix;
     if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) == 0) return name;
     if (errno != EEXIST) break;
   }

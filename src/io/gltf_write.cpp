@@ -323,18 +323,22 @@ class Writer {
     return Status::success();
   }
 
-  // An accessor over float32 data, appended to the binary as it is.
-  size_t addFloatAccessor(std::shared_ptr<const std::vector<float>> floats, int components, const char* type) {
-    const std::vector<float>& data = *floats;
+  // An accessor over `floats` float32 numbers that are `piece`, appended to the binary.
+  size_t addFloatAccessor(SharedBytes piece, size_t floats, int components, const char* type) {
     json accessor = json::object();
     accessor["bufferView"] = views_.size();
-    const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
-    views_.push_back(binary_.addView(SharedBytes(std::move(floats), bytes, data.size() * sizeof(float))));
+    views_.push_back(binary_.addView(std::move(piece)));
     accessor["componentType"] = kFloat;
-    accessor["count"] = data.size() / components;
+    accessor["count"] = floats / components;
     accessor["type"] = type;
     accessors_.push_back(accessor);
     return accessors_.size() - 1;
+  }
+  // The same over float32 data, appended as it is.
+  size_t addFloatAccessor(std::shared_ptr<const std::vector<float>> floats, int components, const char* type) {
+    const size_t count = floats->size();
+    const auto* bytes = reinterpret_cast<const unsigned char*>(floats->data());
+    return addFloatAccessor(SharedBytes(std::move(floats), bytes, count * sizeof(float)), count, components, type);
   }
 
   // An accessor over times, with the bounds glTF asks of them: its ends, as times increase
@@ -344,18 +348,6 @@ class Writer {
     accessors_[index]["min"] = json::array({static_cast<double>(times->front())});
     accessors_[index]["max"] = json::array({static_cast<double>(times->back())});
     return index;
-  }
-
-  // An accessor over `floats` float32 values that come later: a place in the binary.
-  size_t addPlaceAccessor(size_t floats, int components, const char* type) {
-    json accessor = json::object();
-    accessor["bufferView"] = views_.size();
-    views_.push_back(binary_.addView(SharedBytes::placeFor(floats * sizeof(float))));
-    accessor["componentType"] = kFloat;
-    accessor["count"] = floats / components;
-    accessor["type"] = type;
-    accessors_.push_back(accessor);
-    return accessors_.size() - 1;
   }
 
   // One accessor for each distinct list of times: found by the shared list's address first,
@@ -403,7 +395,8 @@ class Writer {
           if (places_ == nullptr || (!options_.binary && (options_.embed || options_.output_path == "-"))) {
             return Status{Code::kUsage, "", "internal: later values for an output whose binary is not written as pieces"};
           }
-          output = addPlaceAccessor(keys.value().values_later, components, type);
+          const size_t floats = keys.value().values_later;
+          output = addFloatAccessor(SharedBytes::placeFor(floats * sizeof(float)), floats, components, type);
           (*places_)[track_index] = GltfPlace{0, binary_.lastPiece()};
         } else {
           auto values = std::make_shared<const std::vector<float>>(std::move(keys.value().values));
