@@ -250,6 +250,15 @@ void PageRelease::add(const unsigned char* begin, const unsigned char* end) {
   pending_bytes_ = 0;
 }
 
+void PageRelease::addAround(const unsigned char* at) {
+  const size_t offset = static_cast<size_t>(at - base_) / kFolioBytes * kFolioBytes;
+  add(base_ + offset, base_ + std::min(size_, offset + kFolioBytes));
+}
+
+void SharedBytes::doneAround(const unsigned char* at) const {
+  if (release_ != nullptr) release_->addAround(at);
+}
+
 void SharedBytes::doneWith(const unsigned char* begin, size_t size) const {
   if (release_ != nullptr) release_->add(begin, begin + size);  // anonymous memory would come back as zeros
 }

@@ -47,6 +47,11 @@ struct AccessorValues {
     if (floats != nullptr) buffer->doneWith(floats, (count - 1) * stride + sizeof(float) * components);
   }
 
+  // The caller has what it needs of element k, and of no other yet: see SharedBytes::doneAround.
+  void doneWithElement(size_t k) const {
+    if (floats != nullptr) buffer->doneAround(floats + k * stride);
+  }
+
   // Element k's components into out[0..components).
   void element(size_t k, double* out) const {
     if (floats == nullptr) {

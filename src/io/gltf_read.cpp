@@ -241,6 +241,8 @@ class AnimationReader {
       double first = 0, last = 0;
       times.element(0, &first);
       times.element(times.count - 1, &last);
+      times.doneWithElement(0);  // the workers read the rest later: until then, the pages needn't stay
+      times.doneWithElement(times.count - 1);
       // Ends that cannot be right are reported now, by the check that names the first wrong time.
       if (!(std::isfinite(first) && first >= 0 && std::isfinite(last) && (times.count == 1 || last > first))) {
         Status read = readTimes(times, where, track);

@@ -68,6 +68,37 @@ TEST(PageRelease, ReleasesTheWholePagesOfABatchAcrossTheEndsOfRangesThatTouch) {
   ::munmap(memory, size);
 }
 
+// A read of a few bytes may have mapped the large folio around them: the aligned 2 MiB block of
+// the file that holds them goes, cut at the end of the mapping, in the same batches.
+TEST(PageRelease, ReleasesTheAlignedBlockAroundAReadCutAtTheEnd) {
+  const size_t page = static_cast<size_t>(::sysconf(_SC_PAGESIZE));
+  const size_t block = PageRelease::kFolioBytes;
+  const size_t size = 20 * block + 3 * page;
+  void* memory = ::mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  ASSERT_NE(memory, MAP_FAILED);
+  ::madvise(memory, size, MADV_NOHUGEPAGE);
+  auto* base = static_cast<unsigned char*>(memory);
+  for (size_t k = 0; k < size; k += page) base[k] = 1;
+  PageRelease release(base, size);
+  // Reads inside blocks 1, 3, 5, ..., 13 (14 MiB: less than a batch) and in the last block,
+  // cut short to 3 pages, leave everything; one more, in block 15, fills the batch.
+  for (size_t b = 1; b <= 13; b += 2) release.addAround(base + b * block + 5 * page + 17);
+  release.addAround(base + size - 1);
+  EXPECT_TRUE(resident(base + block));
+  EXPECT_TRUE(resident(base + size - page));
+  release.addAround(base + 15 * block + block - 1);
+  for (size_t b = 1; b <= 15; b += 2) {
+    EXPECT_FALSE(resident(base + b * block)) << b;
+    EXPECT_FALSE(resident(base + b * block + block - page)) << b;
+    EXPECT_TRUE(resident(base + b * block - page)) << b;  // the block before stays
+    EXPECT_TRUE(resident(base + b * block + block)) << b;  // and the block after
+  }
+  EXPECT_FALSE(resident(base + 20 * block));
+  EXPECT_FALSE(resident(base + size - page));
+  EXPECT_TRUE(resident(base + 20 * block - page));
+  ::munmap(memory, size);
+}
+
 TEST(SharedBytes, AMappedFileReadsTheSameAfterItsPagesWent) {
   const std::string path = ::testing::TempDir() + "rotkey_shared_bytes_test.bin";
   std::vector<unsigned char> contents(size_t(40) << 20);

@@ -16,11 +16,23 @@ namespace rotkey::io {
 // machine), so hundreds of channels should not make one call each.
 class PageRelease {
  public:
+  // `base` and `size`: the mapping, from the start of the file (addAround's blocks are aligned to it).
+  explicit PageRelease(const unsigned char* base = nullptr, size_t size = 0) : base_(base), size_(size) {}
+
   // Notes [begin, end) as done with; once kBatchBytes are noted, releases their whole pages.
   void add(const unsigned char* begin, const unsigned char* end);
+  // Notes as done with the kFolioBytes of the mapping, aligned to its start, that hold `at`: a
+  // kernel that maps a whole large folio of the page cache on a fault (Linux 6.18 on ext4) maps
+  // that much of the file for one read there, and a folio is at most that big and aligned in
+  // the file.
+  void addAround(const unsigned char* at);
+
+  static constexpr size_t kFolioBytes = size_t(2) << 20;
 
  private:
   static constexpr size_t kBatchBytes = size_t(16) << 20;
+  const unsigned char* base_;
+  size_t size_;
   std::mutex mutex_;
   std::map<const unsigned char*, const unsigned char*> pending_;  // begin -> end, neighbours merged
   size_t pending_bytes_ = 0;
@@ -54,6 +66,9 @@ class SharedBytes {
   // batches (PageRelease), so a big input is not held whole while its channels are worked
   // through. Otherwise nothing.
   void doneWith(const unsigned char* begin, size_t size) const;
+  // Says the caller read a few bytes at `at` and is done with them: of a mapped file, the
+  // pages that one read may have mapped around them (PageRelease::addAround) go, in batches.
+  void doneAround(const unsigned char* at) const;
 
  private:
   std::shared_ptr<const void> owner_;
