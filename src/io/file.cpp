@@ -276,7 +276,7 @@ Result<SharedBytes> readInputShared(const std::string& path) {
       ::close(fd);
       if (mapped != MAP_FAILED) {
         std::shared_ptr<const void> owner(mapped, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
-        return SharedBytes(std::move(owner), static_cast<const unsigned char*>(mapped), size, std::make_shared<PageRelease>());
+        return SharedBytes(std::move(owner), static_cast<const unsigned char*>(mapped), size, std::make_shared<PageRelease>(static_cast<const unsigned char*>(mapped), size));
       }
     } else if (fd >= 0) {
       ::close(fd);
