@@ -88,6 +88,7 @@ target_link_libraries(rotkey_io PUBLIC rotkey_core PRIVATE nlohmann_json::nlohma
 
 add_executable(rotkey
   src/cli/main.cpp
+  src/cli/huge_page_heap.cpp
   src/cli/common.cpp
   src/cli/rotation_options.cpp
   src/cli/convert.cpp

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "common.hpp"
+#include "huge_page_heap.hpp"
 #include "batch.hpp"
 #include "convert.hpp"
 #include "diff.hpp"
@@ -15,6 +16,7 @@
 #include "resample.hpp"
 
 int main(int argc, char** argv) {
+  rotkey::cli::restartWithHugePageHeapForBigInputs(argc, argv);
   std::setlocale(LC_ALL, "C");  // numbers are written the same everywhere
   // Each channel's work allocates and frees a few megabytes. glibc would hand such blocks back
   // to the system and fault them in again, zeroed, for the next channel (a fifth of the
