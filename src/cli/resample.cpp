@@ -156,21 +156,27 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
       shared_times[key] = {grid, std::move(floats).value()};
     }
   }
-  // A glTF file is written while the channels are resampled, laid out from what they will be
-  // unless resampling splits an interval: grid times, one key each.
+  // A big glTF file is written while the channels are resampled, each once those before it
+  // are done (WriteAhead); a GLB's JSON, written last, gets a reserve planned from the channels
+  // as they would be with grid times, one key each. Standard output gets the same reserve.
+  std::optional<WriteAhead::Plan> plan;
   std::unique_ptr<WriteAhead> ahead;
-  if (!encoded.empty() && !resample_options.tolerance_rad && method.value() != Method::kSource) {
+  if (!encoded.empty() && method.value() != Method::kSource) {
     Clip shapes;
     std::vector<std::shared_ptr<const std::vector<float>>> times;
     for (const Track& track : tracks) {
       shapes.tracks.push_back(resampledShape(track, method.value()));
       times.push_back(shared_times.at(animationKey(track)).floats);
     }
-    ahead = WriteAhead::open(shapes, std::move(times), {options.output, output_format.value(), input.asset, choice.value().json, options.embed});
+    const OutputRequest request{options.output, output_format.value(), input.asset, choice.value().json, options.embed};
+    plan = WriteAhead::plan(shapes, times, request);
+    if (plan) ahead = WriteAhead::open(*plan, request);
   }
   std::atomic<size_t> next{0};
   auto work = [&]() {
-    for (size_t n = next++; n < tracks.size(); n = next++) {
+    for (size_t i = next++; i < tracks.size(); i = next++) {
+      // In the order the output is written in, where it is written while they are done.
+      const size_t n = ahead != nullptr ? plan->order[i] : i;
       Track& track = tracks[n];
       // Rotation keys are made sign-continuous as they are read, while they are in cache.
       std::optional<SignReport> continuous_signs;
@@ -183,7 +189,8 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
       if (!encoded.empty()) {
         Result<io::GltfKeys> keys = io::encodeGltfKeys(results[n].track, &shared_times.at(animationKey(track)));
         if (!keys.ok()) encode_errors[n] = keys.status();
-        else if (ahead == nullptr || !ahead->put(n, results[n].track, keys.value())) encoded[n] = std::move(keys).value();
+        else if (ahead != nullptr) ahead->put(n, results[n].track, std::move(keys).value());
+        else encoded[n] = std::move(keys).value();
         results[n].track = emptyLike(results[n].track);  // its doubles are done with
       }
       track = emptyLike(track);  // the input's keys are done with: input and output are not both held
@@ -199,16 +206,6 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
     for (const Status& error : *errors) {
       if (!error.ok()) return reportError(input_name, error);  // the first channel's, whatever the threads did
     }
-  }
-
-  const bool written_ahead = ahead != nullptr && ahead->complete();
-  if (ahead != nullptr && !written_ahead) {  // the output is written as usual, with what was put
-    for (size_t n = 0; n < encoded.size(); ++n) {
-      Result<io::GltfKeys> keys = ahead->takeBack(n, std::move(encoded[n]));
-      if (!keys.ok()) return reportError("", keys.status());
-      encoded[n] = std::move(keys).value();
-    }
-    ahead.reset();  // and its temporaries
   }
 
   Clip output;
@@ -229,22 +226,42 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
     reports.push_back({&track, std::move(resampled.report)});
   }
 
-  if (written_ahead) {
-    for (const std::string& warning : ahead->warnings()) reportWarning(common, options.output, warning);
-    std::vector<io::OutputFile> more;
-    if (!options.report.empty()) more.push_back({options.report, reportJson(reports)});
-    Status written = ahead->commit(more);
-    if (!written.ok()) return reportError("", written);
-    return 0;
+  // The report is written with the output, so that on any error neither is.
+  std::vector<io::OutputFile> report;
+  if (!options.report.empty()) report.push_back({options.report, reportJson(reports)});
+  const size_t glb_json_bytes = plan ? plan->glb_json_bytes : 0;
+  if (ahead != nullptr) {
+    // Laid out as written, unless a JSON outgrew its reserve: then the usual way, with the
+    // values read back. The asset is shared, not handed over, so that the writer can take it twice.
+    Warnings warnings = ahead->plannedWarnings();
+    Result<std::vector<io::OutputFile>> files = ahead->plannedFiles();
+    if (!ahead->asPlanned()) {
+      warnings.clear();
+      std::vector<std::optional<io::GltfPlace>> places;
+      files = clipFiles(output, {options.output, output_format.value(), input.asset, choice.value().json, options.embed, glb_json_bytes},
+                        &warnings, ahead->laterKeys(), &places);
+    }
+    if (!files.ok()) return reportError(input_name, files.status());
+    Result<bool> committed = ahead->commit(files.value(), report);
+    if (!committed.ok()) return reportError("", committed.status());
+    if (committed.value()) {
+      for (const std::string& warning : warnings) reportWarning(common, options.output, warning);
+      reportVerbose(common, options.output + ": written while the channels were resampled");
+      return 0;
+    }
+    reportVerbose(common, options.output + ": its JSON outgrew the room planned for it: written after the channels");
+    Result<std::vector<io::GltfKeys>> taken = ahead->takeBack();
+    if (!taken.ok()) return reportError("", taken.status());
+    encoded = std::move(taken).value();
+    ahead.reset();  // and its temporary
   }
   OutputRequest request{options.output, output_format.value(), json_output ? nullptr : std::move(input.asset),
-                        choice.value().json, options.embed};  // moved: the writer may release the input's buffers
+                        choice.value().json, options.embed, glb_json_bytes};  // moved: the writer may release the input's buffers
   Warnings warnings;
   Result<std::vector<io::OutputFile>> files = clipFiles(output, std::move(request), &warnings, std::move(encoded));
   for (const std::string& warning : warnings) reportWarning(common, options.output, warning);
   if (!files.ok()) return reportError(input_name, files.status());
-  // The report is written with the output, so that on any error neither is.
-  if (!options.report.empty()) files.value().push_back({options.report, reportJson(reports)});
+  files.value().insert(files.value().end(), report.begin(), report.end());
   Status written = io::writeOutputs(files.value());
   if (!written.ok()) return reportError("", written);
   return 0;

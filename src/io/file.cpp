@@ -295,35 +295,26 @@ bool PendingOutputs::canWriteAhead(const std::string& path) {
   return target.ok() && target.value().atomic;
 }
 
-Result<std::unique_ptr<PendingOutputs>> PendingOutputs::open(const std::vector<OutputFile>& files) {
+Status PendingOutputs::addEmpty(const std::string& path) {
+  Result<Target> target = resolveTarget(path);
+  if (!target.ok()) return target.status();
+  if (!target.value().atomic) return outputError(path, "a stream cannot be written ahead");
+  File& out = files_.emplace_back();
+  out.path = path;
+  out.target = target.value().path;
+  out.fd = createUnnamed(out.target);
+  if (out.fd < 0) {
+    Result<std::pair<std::string, int>> created = createTemporary(out.target, path);
+    if (!created.ok()) return created.status();
+    std::tie(out.temporary, out.fd) = std::move(created).value();
+  }
+  return Status::success();
+}
+
+Result<std::unique_ptr<PendingOutputs>> PendingOutputs::openEmpty(const std::vector<std::string>& paths) {
   std::unique_ptr<PendingOutputs> pending(new PendingOutputs());
-  for (const OutputFile& file : files) {
-    Result<Target> target = resolveTarget(file.path);
-    if (!target.ok()) return target.status();
-    if (!target.value().atomic) return outputError(file.path, "a stream cannot be written ahead");
-    File& out = pending->files_.emplace_back();
-    out.path = file.path;
-    out.target = target.value().path;
-    out.fd = createUnnamed(out.target);
-    if (out.fd < 0) {
-      Result<std::pair<std::string, int>> created = createTemporary(out.target, file.path);
-      if (!created.ok()) return created.status();
-      std::tie(out.temporary, out.fd) = std::move(created).value();
-    }
-    uint64_t offset = file.bytes.size();
-    for (const SharedBytes& piece : file.tail) {
-      out.offsets.push_back(offset);
-      out.sizes.push_back(piece.size());
-      out.filled.push_back(!piece.isPlace());
-      offset += piece.size();
-    }
-    // The places stay holes until filled; the file has its whole length from the start.
-    bool written = ::ftruncate(out.fd, static_cast<off_t>(offset)) == 0 && writeAllAt(out.fd, file.bytes.data(), file.bytes.size(), 0);
-    for (size_t p = 0; written && p < file.tail.size(); ++p) {
-      const SharedBytes& piece = file.tail[p];
-      if (!piece.isPlace()) written = writeAllAt(out.fd, reinterpret_cast<const char*>(piece.data()), piece.size(), out.offsets[p]);
-    }
-    if (!written) return outputError(file.path, std::strerror(errno));
+  for (const std::string& path : paths) {
+    if (Status added = pending->addEmpty(path); !added.ok()) return added;
   }
   return pending;
 }
@@ -335,22 +326,35 @@ PendingOutputs::~PendingOutputs() {
   }
 }
 
-Status PendingOutputs::fill(size_t file, size_t piece, const void* bytes) {
-  File& out = files_.at(file);
-  if (!writeAllAt(out.fd, static_cast<const char*>(bytes), out.sizes.at(piece), out.offsets[piece])) {
-    return outputError(out.path, std::strerror(errno));
-  }
-  const std::lock_guard<std::mutex> lock(mutex_);
-  out.filled[piece] = 1;
+Status PendingOutputs::writeAt(size_t file, uint64_t offset, const void* bytes, size_t size) {
+  const File& out = files_.at(file);
+  if (!writeAllAt(out.fd, static_cast<const char*>(bytes), size, offset)) return outputError(out.path, std::strerror(errno));
   return Status::success();
 }
 
-Result<std::vector<unsigned char>> PendingOutputs::readBack(size_t file, size_t piece) const {
+Status PendingOutputs::layOut(size_t file, const OutputFile& laid_out, const std::function<bool(size_t, uint64_t)>& written) {
+  File& out = files_.at(file);
+  uint64_t offset = laid_out.bytes.size();
+  bool ok = writeAllAt(out.fd, laid_out.bytes.data(), laid_out.bytes.size(), 0);
+  for (size_t p = 0; ok && p < laid_out.tail.size(); ++p) {
+    const SharedBytes& piece = laid_out.tail[p];
+    const bool there = written(p, offset);
+    if (piece.isPlace() && !there) return outputError(out.path, "internal: a part was never written");
+    if (!there) ok = writeAllAt(out.fd, reinterpret_cast<const char*>(piece.data()), piece.size(), offset);
+    offset += piece.size();
+  }
+  // Exactly as long as its layout, whatever was written.
+  if (ok) ok = ::ftruncate(out.fd, static_cast<off_t>(offset)) == 0;
+  if (!ok) return outputError(out.path, std::strerror(errno));
+  return Status::success();
+}
+
+Result<std::vector<unsigned char>> PendingOutputs::readAt(size_t file, uint64_t offset, size_t size) const {
   const File& out = files_.at(file);
-  std::vector<unsigned char> bytes(out.sizes.at(piece));
+  std::vector<unsigned char> bytes(size);
   size_t done = 0;
   while (done < bytes.size()) {
-    const ssize_t n = ::pread(out.fd, bytes.data() + done, bytes.size() - done, static_cast<off_t>(out.offsets[piece] + done));
+    const ssize_t n = ::pread(out.fd, bytes.data() + done, bytes.size() - done, static_cast<off_t>(offset + done));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return outputError(out.path, n < 0 ? std::strerror(errno) : "the file ended early");
     done += static_cast<size_t>(n);
@@ -360,8 +364,6 @@ Result<std::vector<unsigned char>> PendingOutputs::readBack(size_t file, size_t 
 
 Status PendingOutputs::commit(const std::vector<OutputFile>& more) {
   for (File& file : files_) {
-    const bool complete = std::all_of(file.filled.begin(), file.filled.end(), [](char filled) { return filled != 0; });
-    if (!complete) return outputError(file.path, "internal: a part was never written");
     if (file.temporary.empty()) {  // unnamed till now
       Result<std::string> named = nameUnnamed(file.fd, file.target, file.path);
       if (!named.ok()) return named.status();

@@ -1,5 +1,6 @@
 #include "rotkey/io/glb.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 
@@ -56,8 +57,8 @@ Result<GlbChunks> parseGlb(std::string_view bytes) {
   return chunks;
 }
 
-std::string makeGlbHead(const std::string& json, size_t bin_size) {
-  const size_t json_padded = (json.size() + 3) & ~size_t(3);
+std::string makeGlbHead(const std::string& json, size_t bin_size, size_t json_bytes) {
+  const size_t json_padded = (std::max(json.size(), json_bytes) + 3) & ~size_t(3);
   const size_t bin_padded = (bin_size + 3) & ~size_t(3);
   const size_t total = 12 + 8 + json_padded + (bin_size == 0 ? 0 : 8 + bin_padded);
   std::string out;

@@ -487,7 +487,7 @@ class Writer {
     const size_t bin_size = binary_.size();  // padded by finishBuffers
     std::vector<OutputFile> out;
     if (options_.binary) {
-      out.push_back({options_.output_path, makeGlbHead(document_.dump(), bin_size), binary_.takePieces()});
+      out.push_back({options_.output_path, makeGlbHead(document_.dump(), bin_size, options_.glb_json_bytes), binary_.takePieces()});
       return out;
     }
     const bool separate_bin = bin_size > 0 && !options_.embed && options_.output_path != "-";

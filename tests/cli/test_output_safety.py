@@ -128,42 +128,58 @@ def test_resample_writes_neither_output_nor_report_when_one_fails(tmp_path):
     assert os.listdir(tmp_path) == []
 
 
-def clip_with_half_turns(path, half_turns):
-    """A glTF of one node per entry of half_turns, each turning about z over 41 keys at 10 Hz,
-    and by 179.5° between keys 20 and 21 where its entry is True: resampling at 10 fps splits
-    that interval, so the channel gets more keys than the grid. Node 0 also moves."""
+def clip_with_half_turns(path, half_turns, keys=20001, rate=1000.0):
+    """A glTF of one node per entry of half_turns, each turning about z over `keys` keys at
+    `rate` Hz, and by 179.5° between the two middle keys where its entry is True: resampling at
+    `rate` fps splits that interval, so the channel gets more keys than the grid. Node 0 also
+    moves. The default makes an output of over 1 MiB, which is written while it is resampled."""
     from gltf_builder import Builder
     builder = Builder([f"n{n}" for n in range(len(half_turns))])
-    times = builder.accessor(np.arange(41) / 10.0, with_bounds=True)
+    k = np.arange(keys)
+    times = builder.accessor(k / rate, with_bounds=True)
     for node, half_turn in enumerate(half_turns):
-        angles = np.arange(41) * 0.05 + node + np.where(np.arange(41) > 20, np.radians(179.5) - 0.05 if half_turn else 0.0, 0.0)
-        rotations = np.column_stack([np.zeros(41), np.zeros(41), np.sin(angles / 2), np.cos(angles / 2)])
+        angles = k * 0.05 + node + np.where(k > keys // 2, np.radians(179.5) - 0.05 if half_turn else 0.0, 0.0)
+        rotations = np.column_stack([np.zeros(keys), np.zeros(keys), np.sin(angles / 2), np.cos(angles / 2)])
         builder.channel(node, "rotation", times, builder.accessor(rotations))
-    builder.channel(0, "translation", times, builder.accessor(np.column_stack([np.arange(41.0), np.zeros(41), np.ones(41)])))
+    builder.channel(0, "translation", times, builder.accessor(np.column_stack([k * 1.0, np.zeros(keys), np.ones(keys)])))
     return builder.finish(path)
 
 
+def json_chunk(glb):
+    length = int.from_bytes(glb[12:16], "little")
+    return glb[20:20 + length]
+
+
 @pytest.mark.parametrize("threads", [1, 2])
-@pytest.mark.parametrize("half_turns", [(False, False, False), (False, True, False), (True, False, True)])
-def test_a_file_written_while_its_channels_are_resampled_is_what_standard_output_gets(tmp_path, half_turns, threads):
-    # A file is laid out before the work and each channel written into it as it is done,
-    # unless a channel comes out otherwise (a split interval): then the channels already
-    # written are read back and the file is written after all. Standard output is always
-    # written after the work. Both must give the same bytes.
+@pytest.mark.parametrize("half_turns, method", [((False, False, False), ["--method", "slerp"]),
+                                                ((False, True, False), ["--method", "slerp"]),
+                                                ((True, False, True), ["--method", "slerp"]),
+                                                ((False, True, False), ["--method", "bezier"]),
+                                                ((True, False, True), ["--tolerance", "0.5"])])
+def test_a_file_written_while_its_channels_are_resampled_is_what_standard_output_gets(tmp_path, half_turns, method, threads):
+    # A big file is written as its channels are done, each where the channels before it put
+    # it, whatever their counts (split intervals, a tolerance); a GLB's JSON, written last,
+    # fills a reserve before the binary, padded with spaces. Standard output is written after
+    # the work, with the same reserve. Both must give the same bytes.
     source = clip_with_half_turns(tmp_path / "in.gltf", half_turns)
-    args = ["resample", source, "--fps", "10", "--method", "slerp", "--threads", threads]
+    args = ["resample", source, "--fps", "1000", *method, "--threads", threads]
     code, streamed, err = run(*args, "-o", "-", "--to", "glb")
     assert code == 0, err
-    code, _, err = run(*args, "-o", tmp_path / "out.glb", "--report", tmp_path / "report.json")
+    code, _, err = run("-v", *args, "-o", tmp_path / "out.glb", "--report", tmp_path / "report.json")
     assert code == 0, err
+    assert f"{tmp_path / 'out.glb'}: written while the channels were resampled" in err
     assert open(tmp_path / "out.glb", "rb").read() == streamed
+    chunk = json_chunk(streamed)
+    assert len(chunk) - len(chunk.rstrip(b" ")) > 3 * 384  # the reserve left for four tracks, in part
     splits = [c["segments_split"] for c in json.load(open(tmp_path / "report.json"))["channels"] if c["path"] == "rotation"]
     assert splits == [1 if h else 0 for h in half_turns]
-    # A .gltf with its .bin beside it: the same document, the binary in the .bin.
+    # A .gltf with its .bin beside it: the same document, the binary in the .bin, written as
+    # the GLB's was (no reserve: the JSON is a file of its own).
     code, embedded, err = run(*args, "-o", "-", "--to", "gltf")
     assert code == 0, err
-    code, _, err = run(*args, "-o", tmp_path / "out.gltf")
+    code, _, err = run("-v", *args, "-o", tmp_path / "out.gltf")
     assert code == 0, err
+    assert f"{tmp_path / 'out.gltf'}: written while the channels were resampled" in err
     document, expected = json.load(open(tmp_path / "out.gltf")), json.loads(embedded)
     assert document["buffers"][0].pop("uri") == "out.bin"
     binary = base64.b64decode(expected["buffers"][0].pop("uri").split(",", 1)[1])
@@ -173,3 +189,27 @@ def test_a_file_written_while_its_channels_are_resampled_is_what_standard_output
     reports = validate(tmp_path / "out.glb", tmp_path / "out.gltf")
     for report in reports.values():
         assert_no_new_errors(report)
+
+
+@pytest.mark.parametrize("method", [["--method", "slerp"], ["--tolerance", "0.01"]])
+def test_a_file_written_while_resampled_keeps_the_assets_other_data_and_animations(tmp_path, method):
+    # Fox: three animations, a mesh, a skin and a texture in the binary before the channels.
+    fox = os.path.join(SOURCE_DIR, "tests", "data", "gltf", "bevy", "Fox.glb")
+    args = ["resample", fox, "--fps", "3000", *method]
+    code, streamed, err = run(*args, "-o", "-", "--to", "glb")
+    assert code == 0, err
+    code, _, err = run("-v", *args, "-o", tmp_path / "fox.glb")
+    assert code == 0, err
+    assert f"{tmp_path / 'fox.glb'}: written while the channels were resampled" in err
+    assert open(tmp_path / "fox.glb", "rb").read() == streamed
+    reports = validate(fox, tmp_path / "fox.glb")
+    assert_no_new_errors(reports[str(tmp_path / "fox.glb")], reports[fox])
+
+
+def test_a_small_output_is_written_after_the_work_without_a_reserve(tmp_path):
+    source = clip_with_half_turns(tmp_path / "in.gltf", (False, True), keys=41, rate=10.0)
+    code, _, err = run("-v", "resample", source, "--fps", "10", "-o", tmp_path / "out.glb")
+    assert code == 0, err
+    assert "written while" not in err
+    chunk = json_chunk(open(tmp_path / "out.glb", "rb").read())
+    assert len(chunk) - len(chunk.rstrip(b" ")) <= 3

@@ -2,8 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
@@ -38,31 +38,35 @@ struct OutputFile {
 // kOutputFailed with the path and the system's reason.
 Status writeOutputs(const std::vector<OutputFile>& files);
 
-// Outputs written ahead of some of their bytes, so that a big output goes to the file while it
-// is made rather than after: each file goes to its temporary at once, but for its tail pieces
-// that are places, which fill() writes in, from any thread, as their bytes are made. commit()
-// then writes further files and renames all into place as writeOutputs does. Until it has, no
-// output is created or changed, and the files have no name where the system allows (Linux's
-// O_TMPFILE): a run killed before then leaves nothing behind. Destruction without commit()
-// removes them.
+// Outputs written while they are made rather than after, laid out last: each file is a
+// temporary with nothing in it, which writeAt() fills anywhere, from any thread, as the parts
+// are made; layOut() then writes what is still missing of its layout, and commit() writes
+// further files and renames all into place as writeOutputs does. Until it has, no output is
+// created or changed, and the files have no name where the system allows (Linux's O_TMPFILE):
+// a run killed before then leaves nothing behind. Destruction without commit() removes them.
 class PendingOutputs {
  public:
   // Whether `path` names a file that is replaced atomically (a regular file, or none yet),
   // which alone can be written ahead; a stream is written in order, after the work.
   static bool canWriteAhead(const std::string& path);
   // Errors: kOutputFailed, as writeOutputs', and for a path canWriteAhead refuses.
-  static Result<std::unique_ptr<PendingOutputs>> open(const std::vector<OutputFile>& files);
+  static Result<std::unique_ptr<PendingOutputs>> openEmpty(const std::vector<std::string>& paths);
   ~PendingOutputs();
   PendingOutputs(const PendingOutputs&) = delete;
   PendingOutputs& operator=(const PendingOutputs&) = delete;
 
-  // Writes the place that is tail piece `piece` of file `file` with its size's bytes from
-  // `bytes`. Errors: kOutputFailed with the path and the system's reason.
-  Status fill(size_t file, size_t piece, const void* bytes);
-  // The bytes filled into that place, read back, for a caller that will write them otherwise.
-  Result<std::vector<unsigned char>> readBack(size_t file, size_t piece) const;
+  // Writes `size` bytes at `offset` of file `file`. Errors: kOutputFailed with the path and
+  // the system's reason.
+  Status writeAt(size_t file, uint64_t offset, const void* bytes, size_t size);
+  // Those bytes read back, for a caller that will write them otherwise after all.
+  Result<std::vector<unsigned char>> readAt(size_t file, uint64_t offset, size_t size) const;
+  // Gives file `file` the layout `laid_out` (its path is not looked at): writes its bytes and
+  // every tail piece but those `written(piece, offset)` says are in the file at that offset
+  // already, as every place (SharedBytes::placeFor) must be. Errors: kOutputFailed, also for
+  // a place not written.
+  Status layOut(size_t file, const OutputFile& laid_out, const std::function<bool(size_t, uint64_t)>& written);
   // Writes `more` as writeOutputs does, then renames every temporary into place. Errors:
-  // kOutputFailed, also for a place never filled (then nothing is renamed).
+  // kOutputFailed (then nothing is renamed).
   Status commit(const std::vector<OutputFile>& more);
 
  private:
@@ -71,14 +75,12 @@ class PendingOutputs {
     std::string target;     // the file to replace
     std::string temporary;  // beside it, removed unless renamed; empty while it has no name
     int fd = -1;
-    std::vector<uint64_t> offsets;  // of each tail piece in the file
-    std::vector<size_t> sizes;
-    std::vector<char> filled;       // of each place, under mutex_
   };
   PendingOutputs() = default;  // none pending: commit() is writeOutputs
+  // Opens the temporary for `path`, with nothing in it. Errors: as openEmpty()'s.
+  Status addEmpty(const std::string& path);
   friend Status writeOutputs(const std::vector<OutputFile>& files);
   std::vector<File> files_;
-  mutable std::mutex mutex_;
 };
 
 // Refuses (kOutputFailed) when one of `outputs` is "-" and standard output is a regular file

@@ -18,8 +18,9 @@ struct GlbChunks {
 // length before reading it. The views point into `bytes`.
 Result<GlbChunks> parseGlb(std::string_view bytes);
 
-// Header, the JSON chunk padded with spaces, and the BIN chunk's header (if bin_size > 0):
-// what comes before the BIN data, which must follow padded to a multiple of 4 bytes.
-std::string makeGlbHead(const std::string& json, size_t bin_size);
+// Header, the JSON chunk padded with spaces (to a multiple of 4 bytes, and to at least
+// `json_bytes`), and the BIN chunk's header (if bin_size > 0): what comes before the BIN
+// data, which must follow padded to a multiple of 4 bytes.
+std::string makeGlbHead(const std::string& json, size_t bin_size, size_t json_bytes = 0);
 
 }  // namespace rotkey::io

@@ -63,6 +63,9 @@ struct GltfWriteOptions {
   std::string output_path;  // decides the name of the .bin beside a .gltf; "-" embeds
   bool binary = false;      // .glb
   bool embed = false;       // .gltf with data: URIs instead of a .bin
+  // A GLB's JSON chunk is padded with spaces to at least this: a reserve laid out before the
+  // JSON was known, as the binary after it was written (cli::WriteAhead).
+  size_t glb_json_bytes = 0;
 };
 
 // The files of the output asset: with `base`, a copy of that asset whose animations are
@@ -83,7 +86,7 @@ struct GltfKeys {
   std::shared_ptr<const std::vector<float>> times;
   std::vector<float> values;
   // Instead of values: how many floats of them come later. The writer leaves a place for them
-  // in the output's binary (SharedBytes::placeFor), to be filled through PendingOutputs.
+  // in the output's binary (SharedBytes::placeFor), written through PendingOutputs.
   size_t values_later = 0;
   // hashGltfTimes(*times), where the encoder made the times (and had them in cache); else 0.
   uint64_t times_hash = 0;
@@ -120,6 +123,7 @@ Result<std::vector<OutputFile>> writeGltf(const Clip& clip, std::vector<GltfKeys
 // Whether writeGltf writes the channels of `a` and `b` alike but for their keys: it compares all
 // that the writer reads of a track besides them.
 bool sameGltfChannel(const Track& a, const Track& b);
+
 
 // For --into: gives every track whose target is a name the index of the node with that name.
 // Errors: targets that name no node (all listed), names shared by several nodes.
