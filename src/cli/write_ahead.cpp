@@ -72,8 +72,9 @@ std::unique_ptr<WriteAhead> WriteAhead::open(Plan plan, const OutputRequest& req
 }
 
 void WriteAhead::put(size_t n, const Track& shape, io::GltfKeys keys) {
-  const bool as_planned = keys.times == plan_.times[n] && keys.values.size() == plan_.times[n]->size() * static_cast<size_t>(shape.valueWidth()) &&
-                          io::sameGltfChannel(plan_.shapes[n], shape);
+  const Track& planned = plan_.shapes[n];
+  const bool as_planned = keys.times == plan_.times[n] && keys.values.size() == plan_.times[n]->size() * static_cast<size_t>(planned.valueWidth()) &&
+                          planned.width == shape.width && io::sameGltfChannel(planned, shape);
   std::vector<Pending> pending;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
