@@ -346,6 +346,7 @@ Status PendingOutputs::layOut(size_t file, const OutputFile& laid_out, const std
   // Exactly as long as its layout, whatever was written.
   if (ok) ok = ::ftruncate(out.fd, static_cast<off_t>(offset)) == 0;
   if (!ok) return outputError(out.path, std::strerror(errno));
+  out.laid_out = true;
   return Status::success();
 }
 
@@ -364,6 +365,7 @@ Result<std::vector<unsigned char>> PendingOutputs::readAt(size_t file, uint64_t 
 
 Status PendingOutputs::commit(const std::vector<OutputFile>& more) {
   for (File& file : files_) {
+    if (!file.laid_out) return outputError(file.path, "internal: a part was never written");
     if (file.temporary.empty()) {  // unnamed till now
       Result<std::string> named = nameUnnamed(file.fd, file.target, file.path);
       if (!named.ok()) return named.status();

@@ -110,6 +110,17 @@ TEST_F(PendingOutputsTest, LeavesNothingBehindAndTheOldFileAsItWasUnlessCommitte
   EXPECT_EQ(contentOf(folder_ / "out.glb"), "old");
 }
 
+TEST_F(PendingOutputsTest, RefusesToCommitAFileNotLaidOutAndWritesNothing) {
+  Result<std::unique_ptr<PendingOutputs>> pending = PendingOutputs::openEmpty({(folder_ / "out.glb").string()});
+  ASSERT_TRUE(pending.ok());
+  ASSERT_TRUE(pending.value()->writeAt(0, 7, "12345", 5).ok());
+  const Status committed = pending.value()->commit({{(folder_ / "report.json").string(), "{}"}});
+  EXPECT_EQ(committed.code, Code::kOutputFailed);
+  EXPECT_EQ(committed.message, "cannot write " + (folder_ / "out.glb").string() + ": internal: a part was never written");
+  pending = Status::success();  // dropped
+  EXPECT_TRUE(namesIn(folder_).empty());
+}
+
 TEST_F(PendingOutputsTest, TakesOnlyFilesThatAreReplacedAtomically) {
   EXPECT_TRUE(PendingOutputs::canWriteAhead((folder_ / "new.glb").string()));
   EXPECT_FALSE(PendingOutputs::canWriteAhead("/dev/null"));

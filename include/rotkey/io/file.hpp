@@ -66,7 +66,7 @@ class PendingOutputs {
   // a place not written.
   Status layOut(size_t file, const OutputFile& laid_out, const std::function<bool(size_t, uint64_t)>& written);
   // Writes `more` as writeOutputs does, then renames every temporary into place. Errors:
-  // kOutputFailed (then nothing is renamed).
+  // kOutputFailed, also for a file not laid out (then nothing is renamed).
   Status commit(const std::vector<OutputFile>& more);
 
  private:
@@ -75,6 +75,7 @@ class PendingOutputs {
     std::string target;     // the file to replace
     std::string temporary;  // beside it, removed unless renamed; empty while it has no name
     int fd = -1;
+    bool laid_out = false;  // by layOut(): commit() refuses a file that is not
   };
   PendingOutputs() = default;  // none pending: commit() is writeOutputs
   // Opens the temporary for `path`, with nothing in it. Errors: as openEmpty()'s.
