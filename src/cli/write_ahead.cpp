@@ -56,7 +56,7 @@ std::optional<WriteAhead::Plan> WriteAhead::plan(const Clip& shapes, const std::
 }
 
 std::unique_ptr<WriteAhead> WriteAhead::open(Plan plan, const OutputRequest& request) {
-  if (request.path == "-" || !io::PendingOutputs::canWriteAhead(request.path) || !io::PendingOutputs::canWriteAhead(plan.binary_path)) return nullptr;
+  if (!io::PendingOutputs::canWriteAhead(request.path) || !io::PendingOutputs::canWriteAhead(plan.binary_path)) return nullptr;
   Result<std::unique_ptr<io::PendingOutputs>> file = io::PendingOutputs::openEmpty({plan.binary_path});
   if (!file.ok()) return nullptr;  // the usual path meets the same refusal, and says so
   std::unique_ptr<WriteAhead> ahead(new WriteAhead());

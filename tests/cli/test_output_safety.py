@@ -213,3 +213,4 @@ def test_a_small_output_is_written_after_the_work_without_a_reserve(tmp_path):
     assert "written while" not in err
     chunk = json_chunk(open(tmp_path / "out.glb", "rb").read())
     assert len(chunk) - len(chunk.rstrip(b" ")) <= 3
+    assert_no_new_errors(validate(tmp_path / "out.glb")[str(tmp_path / "out.glb")])

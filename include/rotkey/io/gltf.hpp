@@ -124,7 +124,6 @@ Result<std::vector<OutputFile>> writeGltf(const Clip& clip, std::vector<GltfKeys
 // that the writer reads of a track besides them.
 bool sameGltfChannel(const Track& a, const Track& b);
 
-
 // For --into: gives every track whose target is a name the index of the node with that name.
 // Errors: targets that name no node (all listed), names shared by several nodes.
 Status bindTracksToNodes(Clip& clip, const GltfAsset& asset);
