@@ -17,9 +17,11 @@ add_compile_options(-Wall -Wextra -Wshadow)
 if(ROTKEY_WERROR)
   add_compile_options(-Werror)
 endif()
+# GCC's "undefined" leaves out float-cast-overflow (a double past an integer's range converted
+# to it: a BVH's "Frames: 1e70" once was); clang's includes it.
 if(ROTKEY_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer -fno-sanitize-recover=undefined,float-cast-overflow)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 if(ROTKEY_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -246,8 +246,10 @@ class Parser {
       }
       ++frames;
     }
-    if (frames != static_cast<size_t>(declared)) {
-      const std::string message = "the header says Frames: " + std::to_string(static_cast<size_t>(declared)) + " but the file has " + std::to_string(frames) + " frame lines";
+    // Compared as doubles and quoted as written: a header count past size_t (1e70) must not
+    // be converted to one.
+    if (static_cast<double>(frames) != declared) {
+      const std::string message = "the header says Frames: " + std::string(value) + " but the file has " + std::to_string(frames) + " frame lines";
       if (options_.strict) return fail(frames_line, message);
       warnings_->push_back(lineOf(frames_line) + ": " + message + "; using the " + std::to_string(frames) + " present");
     }
