@@ -1,4 +1,7 @@
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "rotkey/interpolate.hpp"
 #include "rotkey/io/gltf.hpp"
@@ -6,11 +9,48 @@
 #include "rotkey/number_format.hpp"
 
 namespace rotkey::io {
+namespace {
+
+// glTF stores float32: a number past its range would be stored as infinity, which no accessor
+// may hold (the validator's ACCESSOR_INVALID_FLOAT) and no player can play.
+constexpr double kFloat32Max = std::numeric_limits<float>::max();
+bool fitsFloat32(double v) { return std::fabs(v) <= kFloat32Max; }
+
+Status pastFloat32(const std::string& name, const Track& track, size_t k, const std::string& what, double v) {
+  return invalidInput("", name + ": key " + std::to_string(k) + " (at " + formatNumber(track.times[k]) + " s) has " + what + " of " + formatNumber(v) +
+                              ", past the largest number glTF's float32 holds (" + formatNumberShort(kFloat32Max) + ")");
+}
+
+// The first of a track's values or tangents past float32, as an error naming its key.
+Status checkFitsFloat32(const Track& track, const std::string& name) {
+  const size_t w = static_cast<size_t>(track.width);
+  const std::pair<const std::vector<double>*, const char*> lists[] = {{&track.values, "a value"}, {&track.in_tangents, "an in-tangent"}, {&track.out_tangents, "an out-tangent"}};
+  for (const auto& [numbers, what] : lists) {
+    for (size_t i = 0; i < numbers->size(); ++i) {
+      if (!fitsFloat32((*numbers)[i])) return pastFloat32(name, track, i / std::max<size_t>(w, 1), what, (*numbers)[i]);
+    }
+  }
+  const std::pair<const std::vector<Quat>*, const char*> tangents[] = {{&track.rotation_in_tangents, "an in-tangent"}, {&track.rotation_out_tangents, "an out-tangent"}};
+  for (const auto& [quats, what] : tangents) {
+    for (size_t k = 0; k < quats->size(); ++k) {
+      for (double v : {(*quats)[k].w, (*quats)[k].x, (*quats)[k].y, (*quats)[k].z}) {
+        if (!fitsFloat32(v)) return pastFloat32(name, track, k, what, v);
+      }
+    }
+  }
+  return Status::success();
+}
+
+}  // namespace
 
 Result<std::shared_ptr<const std::vector<float>>> encodeGltfTimes(const std::vector<double>& seconds, const std::string& name) {
   auto floats = std::make_shared<std::vector<float>>(seconds.size());
   std::vector<float>& times = *floats;
   for (size_t k = 0; k < times.size(); ++k) {
+    if (!fitsFloat32(seconds[k])) {
+      return invalidInput("", name + ": key " + std::to_string(k) + " is at " + formatNumber(seconds[k]) + " s, past the largest number glTF's float32 holds (" +
+                                  formatNumberShort(kFloat32Max) + ")");
+    }
     times[k] = static_cast<float>(seconds[k]);
     if (k > 0 && !(times[k] > times[k - 1])) {
       return invalidInput("", name + ": times " + formatNumber(seconds[k - 1]) + " and " + formatNumber(seconds[k]) +
@@ -53,10 +93,15 @@ bool sameTimes(const std::vector<double>& a, const std::vector<double>& b) {
 
 Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared) {
   GltfKeys keys;
+  const auto name = [&track] { return "\"" + track.target + "\" " + pathName(track.path); };
+  // Unit rotations always fit; other values and any tangents are looked at first.
+  if (track.path != Path::kRotation || !track.rotation_in_tangents.empty() || !track.rotation_out_tangents.empty()) {
+    if (Status fits = checkFitsFloat32(track, name()); !fits.ok()) return fits;
+  }
   if (shared != nullptr && sameTimes(track.times, shared->seconds)) {
     keys.times = shared->floats;
   } else {
-    Result<std::shared_ptr<const std::vector<float>>> times = encodeGltfTimes(track.times, "\"" + track.target + "\" " + pathName(track.path));
+    Result<std::shared_ptr<const std::vector<float>>> times = encodeGltfTimes(track.times, name());
     if (!times.ok()) return times.status();
     keys.times = std::move(times).value();
     keys.times_hash = hashGltfTimes(*keys.times);  // while they are in cache

@@ -81,6 +81,31 @@ def test_bad_input_exits_2_naming_file_and_place_and_writes_nothing(tmp_path, do
     assert os.listdir(tmp_path) == ["bad.json"]  # no temporary file left behind
 
 
+PAST_FLOAT32 = [
+    ({"target": "J", "path": "translation", "times": [0, 1], "values": [[0, 0, 0], [1e39, 0, 0]]},
+     '"J" translation: key 1 (at 1 s) has a value of 1e+39, past the largest number glTF\'s float32 holds (3.40282e+38)'),
+    ({"target": "J", "path": "scale", "times": [0, 2], "values": [[1, 1, 1], [1, -4e38, 1]]},
+     '"J" scale: key 1 (at 2 s) has a value of -4e+38, past the largest number glTF\'s float32 holds (3.40282e+38)'),
+    ({"target": "J", "rotation": "quaternion", "times": [0, 3.5e38], "values": [[0, 0, 0, 1], [0, 0, 1, 0]]},
+     '"J" rotation: key 1 is at 3.5e+38 s, past the largest number glTF\'s float32 holds (3.40282e+38)'),
+]
+
+
+@pytest.mark.parametrize("fields,message", PAST_FLOAT32)
+@pytest.mark.parametrize("suffix", [".glb", ".gltf"])
+def test_numbers_past_float32_are_refused_for_gltf_not_stored_as_infinity(tmp_path, fields, message, suffix):
+    """glTF stores float32: 1e39 would become Infinity, which no accessor may hold (it once
+    did, in a file the validator refuses). JSON output keeps doubles, and takes them."""
+    source = write_json(tmp_path / "big.json", {"version": 1, "tracks": [fields]})
+    out = tmp_path / ("out" + suffix)
+    code, stdout, err = run("convert", source, "-o", out)
+    assert (code, stdout) == (2, b"")
+    assert err == f"rotkey: error: {source}: {message}\n"
+    assert os.listdir(tmp_path) == ["big.json"]
+    code, _, err = run("convert", source, "-o", tmp_path / "out.json")
+    assert code == 0, err
+
+
 def test_bad_json_syntax_names_line_and_column(tmp_path):
     source = tmp_path / "broken.json"
     source.write_text('{"version": 1,\n "tracks": [}\n')

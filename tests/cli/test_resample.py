@@ -74,7 +74,23 @@ def test_explicit_times_that_float32_merges_are_refused_and_nothing_is_written(t
     assert not out.exists()
 
 
-def test_slerp_matches_scipy_on_non_uniform_keys_with_sign_flips_and_wide_steps(tmp_path):
+def test_a_cubic_overshoot_past_float32_is_refused_for_gltf_and_kept_in_json(tmp_path):
+    """Float32 keys near its largest number whose CUBICSPLINE tangents carry the curve past it:
+    the samples between them would be stored as Infinity."""
+    from gltf_builder import Builder
+    b = Builder(["A"])
+    top = 3.0e38
+    keys = [[0, 0, 0], [top, 0, 0], [top, 0, 0], [-top, 0, 0], [top, 0, 0], [0, 0, 0]]  # in-tangent, value, out-tangent
+    b.channel(0, "translation", b.accessor([0.0, 1.0], with_bounds=True), b.accessor(keys), interpolation="CUBICSPLINE")
+    source = b.finish(tmp_path / "in.gltf")
+    code, _, err = run("resample", source, "-o", tmp_path / "out.glb", "--fps", "4")
+    assert code == 2
+    assert err == (f'rotkey: error: {source}: "A" translation: key 1 (at 0.25 s) has a value of 3.562500006528585e+38, '
+                   "past the largest number glTF's float32 holds (3.40282e+38)\n")
+    assert sorted(os.listdir(tmp_path)) == ["in.gltf"]
+    code, stdout, err = run("resample", source, "-o", "-", "--fps", "4", "--to", "json")
+    assert code == 0, err
+    assert json.loads(stdout)["tracks"][0]["values"][2][0] == pytest.approx(1.25 * top)
     times = np.cumsum(np.random.default_rng(2).uniform(0.05, 0.7, size=12))
     quats = random_keys(12, 3, spread=1.2)
     at = np.linspace(times[0], times[-1], 157)
