@@ -73,6 +73,7 @@ add_library(rotkey_io STATIC
   src/io/json_write.cpp
   src/io/json_text.cpp
   src/io/base64.cpp
+  src/io/utf8.cpp
   src/io/glb.cpp
   src/io/gltf_uri.cpp
   src/io/gltf_buffer_sources.cpp

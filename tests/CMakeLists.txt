@@ -18,11 +18,13 @@ add_executable(rotkey_unit_tests
   unit/test_shared_bytes.cpp
   unit/test_pending_outputs.cpp
   unit/test_write_ahead.cpp
+  unit/test_utf8.cpp
   # The command line's WriteAhead, for its way back that no command reaches.
   ${PROJECT_SOURCE_DIR}/src/cli/write_ahead.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/output.cpp
 )
-target_include_directories(rotkey_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
+# For the headers inside src/ ("cli/write_ahead.hpp", "io/utf8.hpp").
+target_include_directories(rotkey_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotkey_unit_tests PRIVATE rotkey_io GTest::gtest_main)
 target_compile_definitions(rotkey_unit_tests PRIVATE ROTKEY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(rotkey_unit_tests DISCOVERY_MODE PRE_TEST)

@@ -4,6 +4,7 @@
 
 #include "rotkey/io/bvh.hpp"
 #include "rotkey/number_format.hpp"
+#include "utf8.hpp"
 
 namespace rotkey::io {
 namespace {
@@ -119,6 +120,11 @@ class Parser {
   Status joint(int parent) {
     const std::string_view name = lexer_.nextOnLine();
     if (name.empty()) return fail(lexer_.line(), "a joint needs a name");
+    // Names become glTF nodes and JSON targets, whose text is UTF-8; a file from an older
+    // tool may be Latin-1.
+    if (!isUtf8(name)) {
+      return fail(lexer_.tokenLine(), "joint name \"" + escapeNonUtf8(name) + "\" is not UTF-8, which glTF and JSON need (re-encode the file, e.g. iconv -f latin1 -t utf-8)");
+    }
     const size_t index = clip_.joints.size();
     BvhJoint j;
     j.name = std::string(name);

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "write_ahead.hpp"
+#include "cli/write_ahead.hpp"
 
 namespace rotkey::cli {
 namespace {

@@ -107,6 +107,9 @@ emit("bvh/zero_frame_time.bvh", BVH.replace("Frame Time: 0.033333", "Frame Time:
 emit("bvh/no_motion.bvh", BVH[:BVH.index("MOTION")], BVH, "line 16: no MOTION section")
 emit("bvh/unbalanced_braces.bvh", BVH.replace("  }\n}\nMOTION", "  }\nMOTION"), BVH, "line 15: unbalanced braces: MOTION inside joint \"Hips\" (opened on line 2)")
 emit("bvh/extra_brace.bvh", BVH.replace("}\nMOTION", "}\n}\nMOTION"), BVH, "line 16: expected MOTION or ROOT, got \"}\"")
+# A Latin-1 file from an older tool: its é is one byte, which UTF-8 never has alone.
+emit("bvh/latin1_name.bvh", BVH.replace("JOINT Chest", "JOINT Ch\xe9st").encode("latin-1"), BVH,
+     "line 6: joint name \"Ch\\xE9st\" is not UTF-8, which glTF and JSON need (re-encode the file, e.g. iconv -f latin1 -t utf-8)")
 emit("bvh/empty.bvh", "", BVH, "line 1: expected HIERARCHY at the start of a BVH file, got the end of the file")
 emit("bvh/binary.bvh", bytes(range(256)), BVH, "line 1: expected HIERARCHY at the start of a BVH file, got \"\u0000\u0001\u0002\u0003\u0004\u0005\u0006\u0007\b\"")
 
