@@ -4,5 +4,3 @@ foreach(target IN ITEMS fuzz_json_keyframes fuzz_resample fuzz_gltf fuzz_bvh)
   target_link_libraries(${target} PRIVATE rotkey_io)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
-# fuzz_bvh checks that the JSON rotkey writes parses.
-target_link_libraries(fuzz_bvh PRIVATE nlohmann_json::nlohmann_json)

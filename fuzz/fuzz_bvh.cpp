@@ -1,18 +1,13 @@
 // libFuzzer target: the BVH reader, then what a clip it accepts becomes: its tracks and
-// skeleton, written as a GLB and as JSON keyframes, in memory. A BVH file's names are bytes
-// and reach both writers (a Latin-1 name once aborted the glTF one); the JSON text rotkey
-// writes must be JSON.
+// skeleton, written as a GLB and as JSON keyframes, each read again. A BVH file's names are
+// bytes and reach both writers.
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 #include "rotkey/express.hpp"
 #include "rotkey/io/bvh.hpp"
-#include "rotkey/io/gltf.hpp"
-#include "rotkey/io/json.hpp"
+#include "written_reads_again.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -26,8 +21,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (const rotkey::Track& track : tracks.tracks) {
     gltf.tracks.push_back(rotkey::expressTrack(track, {}, rotkey::OutputKind::kGltf, 0.01).track);
   }
-  (void)rotkey::io::writeGltf(gltf, skeleton.get(), {"-", true, false}, &warnings);
-  const std::string json = rotkey::io::writeKeyframesJson(tracks, {});
-  if (!nlohmann::json::accept(json)) std::abort();
+  rotkey::fuzz::checkWrittenReadsAgain(gltf, skeleton.get(), tracks);
   return 0;
 }

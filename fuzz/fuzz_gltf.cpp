@@ -1,8 +1,9 @@
 // libFuzzer target: the glTF/GLB reader (tinygltf and rotkey's own checks), then writing the
-// asset back as a GLB. Inputs starting "glTF" are read as GLB, others as .gltf JSON. The input
-// lives in a folder that does not exist, so buffer URIs never reach real files. An asset that
-// reads is read again as resample reads it, keys deferred and made sign-continuous as they
-// are read: anything but the same keys and sign report aborts.
+// asset back as a GLB and its clip as JSON, each read again. Inputs starting "glTF" are read as
+// GLB, others as .gltf JSON. The input lives in a folder that does not exist, so buffer URIs
+// never reach real files. An asset that reads is read again as resample reads it, keys
+// deferred and made sign-continuous as they are read: anything but the same keys and sign
+// report aborts.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 
 #include "rotkey/interpolate.hpp"
 #include "rotkey/io/gltf.hpp"
+#include "written_reads_again.hpp"
 
 namespace {
 
@@ -44,7 +46,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   rotkey::Result<rotkey::io::GltfInput> input = rotkey::io::readGltf(rotkey::io::SharedBytes(std::move(bytes)), options);
   if (!input.ok()) return 0;
   checkDeferredReading(data, size, options, input.value().clip);
-  rotkey::Warnings warnings;
-  (void)rotkey::io::writeGltf(input.value().clip, input.value().asset.get(), {"/nonexistent-rotkey-fuzz/out.glb", true, false}, &warnings);
+  rotkey::fuzz::checkWrittenReadsAgain(input.value().clip, input.value().asset.get(), input.value().clip);
   return 0;
 }

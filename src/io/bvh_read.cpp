@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <unordered_map>
 
 #include "rotkey/io/bvh.hpp"
 #include "rotkey/number_format.hpp"
@@ -102,6 +103,7 @@ class Parser {
   const BvhReadOptions& options_;
   Warnings* warnings_;
   BvhClip clip_;
+  std::unordered_map<std::string, size_t> joint_lines_;  // each joint's name: the line it is on
 
   static std::string got(std::string_view token) {
     return token.empty() ? ", got the end of the file" : ", got \"" + std::string(token) + "\"";
@@ -124,6 +126,10 @@ class Parser {
     // tool may be Latin-1.
     if (!isUtf8(name)) {
       return fail(lexer_.tokenLine(), "joint name \"" + escapeNonUtf8(name) + "\" is not UTF-8, which glTF and JSON need (re-encode the file, e.g. iconv -f latin1 -t utf-8)");
+    }
+    // Tracks target joints by name (JSON output, --into): two joints of one name would be one.
+    if (auto [first, added] = joint_lines_.emplace(name, lexer_.tokenLine()); !added) {
+      return fail(lexer_.tokenLine(), "joint name \"" + std::string(name) + "\" is used again (first on line " + std::to_string(first->second) + "); tracks name their joint");
     }
     const size_t index = clip_.joints.size();
     BvhJoint j;

@@ -159,6 +159,7 @@ class AnimationReader {
       const json& samplers = animation["samplers"];
       std::string name = animation.value("name", "");
       if (name.empty() && animations->size() > 1) name = "animation " + std::to_string(a);
+      std::map<std::pair<size_t, Path>, size_t> channel_of_target;  // the first channel of each
       for (size_t c = 0; c < channels.size(); ++c) {
         const json& channel = channels[c];
         const std::string channel_where = at(where, "channels", c);
@@ -185,8 +186,15 @@ class AnimationReader {
         if (!target["node"].is_number_unsigned() || target["node"].get<uint64_t>() >= node_count) {
           return invalidInput(channel_where + ".target.node", "node " + target["node"].dump() + " does not exist (the asset has " + std::to_string(node_count) + ")");
         }
+        // Two channels of one animation animating one property would play as either: glTF
+        // forbids it, and tracks could not tell them apart.
+        const size_t node = target["node"].get<size_t>();
+        if (auto [first, added] = channel_of_target.emplace(std::make_pair(node, path), c); !added) {
+          return invalidInput(channel_where + ".target", "node " + std::to_string(node) + " " + path_name + " is the target of channels[" + std::to_string(first->second) +
+                                                            "] already (glTF allows one channel a target in an animation)");
+        }
         Track track;
-        track.node = static_cast<int>(target["node"].get<size_t>());
+        track.node = static_cast<int>(node);
         // A name that several nodes share cannot identify one: such tracks go by index.
         track.target = document_["nodes"][track.node].value("name", "");
         if (nameCount(track.target) != 1) track.target.clear();
@@ -383,6 +391,7 @@ class AnimationReader {
           return invalidInput(where + ".output", "key " + std::to_string(k) + " is a zero or non-finite quaternion");
         }
         if (std::fabs(length - 1.0) > kUnitQuaternionSlack) ++track.non_unit_keys;
+        if (Status finite = finiteTangents(where, k, base, base + 8, 4); !finite.ok()) return finite;
         track.rotation_in_tangents[k] = quatFromXyzw(base);
         track.rotation_out_tangents[k] = quatFromXyzw(base + 8);
         track.rotations[k] = value;
@@ -396,19 +405,26 @@ class AnimationReader {
       track.out_tangents.resize(keys * width);
     }
     for (size_t k = 0; k < keys; ++k) {
+      const double* key = &v[k * per_key * width];
+      const double* value = cubic ? key + width : key;
       for (size_t c = 0; c < width; ++c) {
-        const size_t base = k * per_key * width + c;
-        if (cubic) {
-          track.in_tangents[k * width + c] = v[base];
-          track.values[k * width + c] = v[base + width];
-          track.out_tangents[k * width + c] = v[base + 2 * width];
-        } else {
-          track.values[k * width + c] = v[base];
-        }
+        if (!std::isfinite(value[c])) return invalidInput(where + ".output", "key " + std::to_string(k) + " has a non-finite value");
       }
+      if (cubic) {
+        if (Status finite = finiteTangents(where, k, key, key + 2 * width, width); !finite.ok()) return finite;
+        std::copy(key, key + width, track.in_tangents.begin() + k * width);
+        std::copy(key + 2 * width, key + 3 * width, track.out_tangents.begin() + k * width);
+      }
+      std::copy(value, value + width, track.values.begin() + k * width);
     }
-    for (double x : track.values) {
-      if (!std::isfinite(x)) return invalidInput(where + ".output", "has a non-finite value");
+    return Status::success();
+  }
+
+  // CUBICSPLINE: a NaN or infinite tangent would play as NaN, and no writer could store it.
+  static Status finiteTangents(const std::string& where, size_t k, const double* in, const double* out, size_t width) {
+    for (size_t c = 0; c < width; ++c) {
+      if (!std::isfinite(in[c])) return invalidInput(where + ".output", "key " + std::to_string(k) + " has a non-finite in-tangent");
+      if (!std::isfinite(out[c])) return invalidInput(where + ".output", "key " + std::to_string(k) + " has a non-finite out-tangent");
     }
     return Status::success();
   }

@@ -65,6 +65,10 @@ CASES = {
                       "animations[0].samplers[0].input: time 0 is -1 (times must be finite and >= 0)"),
     "zero_quaternion": (lambda d, b: set_binary(d, 16 + 32, struct.pack("<4f", 0, 0, 0, 0)),
                         "animations[0].samplers[0].output: key 2 is a zero or non-finite quaternion"),
+    # Found by fuzz_gltf: its JSON output, one track a target, did not read back.
+    "duplicate_target": (lambda d, b: d["animations"][0]["channels"].append({"sampler": 0, "target": {"node": 0, "path": "rotation"}}),
+                         "animations[0].channels[1].target: node 0 rotation is the target of channels[0] already "
+                         "(glTF allows one channel a target in an animation)"),
     "sampler_index": (lambda d, b: d["animations"][0]["channels"][0].update(sampler=5),
                       "animations[0].channels[0].sampler: sampler 5 does not exist (the animation has 1)"),
     "node_index": (lambda d, b: d["animations"][0]["channels"][0]["target"].update(node=9),
@@ -116,6 +120,34 @@ def test_bad_gltf_is_refused_by_message(tmp_path, case):
     assert sorted(os.listdir(tmp_path)) == ["bad.gltf"]
     assert source.read_bytes() == before
 
+
+NAN, INF = float("nan"), float("inf")
+# (path, interpolation, the keys as stored, message): CUBICSPLINE tangents were read without a
+# look and then written as JSON's invalid "nan" (found by fuzz_gltf reading its output back).
+NON_FINITE_KEYS = {
+    "rotation_out_tangent": ("rotation", "CUBICSPLINE", [[0, 0, 0, 0], [0, 0, 0, 1], [0, 0, 0, 0]] * 2 + [[0, 0, 0, 0], [0, 0, 0, 1], [0, 0, NAN, 0]],
+                             "key 2 has a non-finite out-tangent"),
+    "rotation_in_tangent": ("rotation", "CUBICSPLINE", [[0, INF, 0, 0], [0, 0, 0, 1], [0, 0, 0, 0]] * 3, "key 0 has a non-finite in-tangent"),
+    "translation_in_tangent": ("translation", "CUBICSPLINE", [[0, 0, 0], [1, 2, 3], [0, 0, 0]] + [[0, -INF, 0], [1, 2, 3], [0, 0, 0]] * 2,
+                               "key 1 has a non-finite in-tangent"),
+    "translation_value": ("translation", "LINEAR", [[0, 0, 0], [1, 2, 3], [1, NAN, 3]], "key 2 has a non-finite value"),
+    "scale_cubic_value": ("scale", "CUBICSPLINE", [[0, 0, 0], [1, 1, 1], [0, 0, 0]] * 2 + [[0, 0, 0], [1, 1, INF], [0, 0, 0]],
+                          "key 2 has a non-finite value"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(NON_FINITE_KEYS))
+def test_a_non_finite_key_value_or_tangent_is_refused_by_message(tmp_path, case):
+    path, interpolation, keys, message = NON_FINITE_KEYS[case]
+    b = Builder(["A"])
+    b.channel(0, path, b.accessor([0.0, 0.5, 1.0], with_bounds=True), b.accessor(keys), interpolation=interpolation)
+    source = b.finish(tmp_path / "bad.gltf")
+    for command in (["convert", source, "-o", tmp_path / "out.glb"], ["convert", source, "-o", tmp_path / "out.json"],
+                    ["resample", source, "-o", tmp_path / "out.glb", "--fps", "30"]):
+        code, stdout, err = run(*command)
+        assert (code, stdout) == (2, b""), err
+        assert err == f"rotkey: error: {source}: animations[0].samplers[0].output: {message}\n"
+    assert sorted(os.listdir(tmp_path)) == ["bad.gltf"]
 
 # Keys are read 1024 at a time (gltf_read.cpp's kBlock): a wrong key first in a block, last in
 # one and in the last, short one is named as any other, in every command.

@@ -110,6 +110,8 @@ emit("bvh/extra_brace.bvh", BVH.replace("}\nMOTION", "}\n}\nMOTION"), BVH, "line
 # A Latin-1 file from an older tool: its é is one byte, which UTF-8 never has alone.
 emit("bvh/latin1_name.bvh", BVH.replace("JOINT Chest", "JOINT Ch\xe9st").encode("latin-1"), BVH,
      "line 6: joint name \"Ch\\xE9st\" is not UTF-8, which glTF and JSON need (re-encode the file, e.g. iconv -f latin1 -t utf-8)")
+emit("bvh/duplicate_joint.bvh", BVH.replace("JOINT Chest", "JOINT Hips"), BVH,
+     "line 6: joint name \"Hips\" is used again (first on line 2); tracks name their joint")
 emit("bvh/empty.bvh", "", BVH, "line 1: expected HIERARCHY at the start of a BVH file, got the end of the file")
 emit("bvh/binary.bvh", bytes(range(256)), BVH, "line 1: expected HIERARCHY at the start of a BVH file, got \"\u0000\u0001\u0002\u0003\u0004\u0005\u0006\u0007\b\"")
 
