@@ -45,7 +45,8 @@ std::string base64(const std::vector<unsigned char>& bytes) {
 
 // Rotation, weights (step, linear and sparse), a channel without a node and one with an
 // unknown path; a mesh with a morph target, a skin, an image in a bufferView, a texture, a
-// material, a camera, and a second animation.
+// material, a camera, and a second animation (with the sparse weights: one channel a target
+// in an animation, as glTF requires).
 json asset() {
   return json::parse(R"({
     "asset": {"version": "2.0", "generator": "test"}, "scene": 0, "scenes": [{"nodes": [0, 1], "name": "s"}],
@@ -66,11 +67,11 @@ json asset() {
     "skins": [{"joints": [0], "inverseBindMatrices": 5}], "cameras": [{"type": "perspective", "perspective": {"yfov": 1, "znear": 0.1}}],
     "extensionsUsed": ["KHR_materials_unlit"], "extras": {"a": 1},
     "animations": [{"name": "A",
-                    "samplers": [{"input": 0, "output": 1, "interpolation": "LINEAR"}, {"input": 0, "output": 2, "interpolation": "STEP"}, {"input": 0, "output": 3}],
+                    "samplers": [{"input": 0, "output": 1, "interpolation": "LINEAR"}, {"input": 0, "output": 2, "interpolation": "STEP"}],
                     "channels": [{"sampler": 0, "target": {"node": 0, "path": "rotation"}}, {"sampler": 1, "target": {"node": 1, "path": "weights"}},
-                                 {"sampler": 2, "target": {"node": 1, "path": "weights"}}, {"sampler": 0, "target": {"path": "rotation"}},
-                                 {"sampler": 0, "target": {"node": 0, "path": "pointer"}}]},
-                   {"samplers": [{"input": 0, "output": 1}], "channels": [{"sampler": 0, "target": {"node": 0, "path": "rotation"}}]}]
+                                 {"sampler": 0, "target": {"path": "rotation"}}, {"sampler": 0, "target": {"node": 0, "path": "pointer"}}]},
+                   {"samplers": [{"input": 0, "output": 1}, {"input": 0, "output": 3}],
+                    "channels": [{"sampler": 0, "target": {"node": 0, "path": "rotation"}}, {"sampler": 1, "target": {"node": 1, "path": "weights"}}]}]
   })");
 }
 
