@@ -191,7 +191,6 @@ def test_a_frame_count_that_disagrees_is_a_warning_or_with_strict_an_error(tmp_p
     assert code == 0 and "the header says Frames: 3069 but the file has 3070 frame lines" in err
 
 
-
 def test_a_frame_count_past_any_integer_is_quoted_as_written(tmp_path):
     """Frames: 1e70 is a whole number no size_t holds: it was converted to one for the
     comparison and the message (undefined behaviour, found by fuzz_bvh)."""
@@ -205,6 +204,7 @@ def test_a_frame_count_past_any_integer_is_quoted_as_written(tmp_path):
     assert code == 2
     assert err == f"rotkey: error: {clip}: line 22: the header says Frames: 1e70 but the file has 2 frame lines\n"
     assert not (tmp_path / "s.glb").exists()
+
 
 BAD = {
     "unknown_channel": (MIXED.replace("Yrotation Zrotation\n      End", "Yrotation Wrotation\n      End"),

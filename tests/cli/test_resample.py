@@ -91,6 +91,9 @@ def test_a_cubic_overshoot_past_float32_is_refused_for_gltf_and_kept_in_json(tmp
     code, stdout, err = run("resample", source, "-o", "-", "--fps", "4", "--to", "json")
     assert code == 0, err
     assert json.loads(stdout)["tracks"][0]["values"][2][0] == pytest.approx(1.25 * top)
+
+
+def test_slerp_matches_scipy_on_non_uniform_keys_with_sign_flips_and_wide_steps(tmp_path):
     times = np.cumsum(np.random.default_rng(2).uniform(0.05, 0.7, size=12))
     quats = random_keys(12, 3, spread=1.2)
     at = np.linspace(times[0], times[-1], 157)
