@@ -4,7 +4,7 @@
 #pragma once
 
 #include <cstdlib>
-#include <memory>
+#include <utility>
 #include <vector>
 
 #include "rotkey/io/gltf.hpp"

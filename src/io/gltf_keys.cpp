@@ -94,10 +94,8 @@ bool sameTimes(const std::vector<double>& a, const std::vector<double>& b) {
 Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared) {
   GltfKeys keys;
   const auto name = [&track] { return "\"" + track.target + "\" " + pathName(track.path); };
-  // Unit rotations always fit; other values and any tangents are looked at first.
-  if (track.path != Path::kRotation || !track.rotation_in_tangents.empty() || !track.rotation_out_tangents.empty()) {
-    if (Status fits = checkFitsFloat32(track, name()); !fits.ok()) return fits;
-  }
+  // Values and tangents; unit rotations always fit, and are not looked at.
+  if (Status fits = checkFitsFloat32(track, name()); !fits.ok()) return fits;
   if (shared != nullptr && sameTimes(track.times, shared->seconds)) {
     keys.times = shared->floats;
   } else {
