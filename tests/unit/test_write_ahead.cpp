@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -43,6 +44,19 @@ io::GltfKeys keysOf(size_t n, const std::shared_ptr<const std::vector<float>>& t
     keys.values.insert(keys.values.end(), {0.0f, 0.0f, static_cast<float>(std::sin(half)), static_cast<float>(std::cos(half))});
   }
   return keys;
+}
+
+// The Khronos glTF-Validator's report on `path` (tests/validator, installed by install-deps.sh
+// --test), one JSON line, as the command-line tests read it.
+std::string validatorReport(const fs::path& path) {
+  const std::string command = "node " + std::string(ROTKEY_SOURCE_DIR) + "/tests/validator/validate.js '" + path.string() + "'";
+  std::string report;
+  if (FILE* out = ::popen(command.c_str(), "r")) {
+    char buffer[4096];
+    for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, out)) > 0;) report.append(buffer, n);
+    ::pclose(out);
+  }
+  return report;
 }
 
 class WriteAheadTest : public ::testing::Test {
@@ -102,6 +116,7 @@ TEST_F(WriteAheadTest, AJsonWithinItsReserveIsCommittedAsTheUsualOutput) {
   EXPECT_TRUE(committed.value());
   const std::string ahead = contentOf(output);
   EXPECT_GT(ahead.size(), 2 * kKeys * 16);
+  EXPECT_NE(validatorReport(output).find("\"errors\":0,"), std::string::npos) << validatorReport(output);
   EXPECT_EQ(ahead, usualOutput(given.shapes, request, {keysOf(0, given.times), keysOf(1, given.times)}));
 }
 
