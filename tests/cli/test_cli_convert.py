@@ -88,6 +88,12 @@ PAST_FLOAT32 = [
      '"J" scale: key 1 (at 2 s) has a value of -4e+38, past the largest number glTF\'s float32 holds (3.40282e+38)'),
     ({"target": "J", "rotation": "quaternion", "times": [0, 3.5e38], "values": [[0, 0, 0, 1], [0, 0, 1, 0]]},
      '"J" rotation: key 1 is at 3.5e+38 s, past the largest number glTF\'s float32 holds (3.40282e+38)'),
+    ({"target": "J", "path": "translation", "interpolation": "cubicspline", "times": [0, 1], "values": [[0, 0, 0], [1, 0, 0]],
+      "in_tangents": [[0, 0, 0], [0, 1e39, 0]], "out_tangents": [[0, 0, 0], [0, 0, 0]]},
+     '"J" translation: key 1 (at 1 s) has an in-tangent of 1e+39, past the largest number glTF\'s float32 holds (3.40282e+38)'),
+    ({"target": "J", "rotation": "quaternion", "interpolation": "cubicspline", "times": [0, 1], "values": [[0, 0, 0, 1], [0, 0, 1, 0]],
+      "in_tangents": [[0, 0, 0, 0], [0, 0, 0, 0]], "out_tangents": [[0, 0, 0, 0], [0, -1e39, 0, 0]]},
+     '"J" rotation: key 1 (at 1 s) has an out-tangent of -1e+39, past the largest number glTF\'s float32 holds (3.40282e+38)'),
 ]
 
 
