@@ -83,6 +83,7 @@ add_library(rotkey_io STATIC
   src/io/gltf_read.cpp
   src/io/gltf_keys.cpp
   src/io/gltf_write.cpp
+  src/io/gltf_external_files.cpp
   src/io/bvh_read.cpp
   src/io/bvh_tracks.cpp
 )
@@ -110,7 +111,7 @@ add_executable(rotkey
 )
 target_compile_definitions(rotkey PRIVATE ROTKEY_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)
-target_link_libraries(rotkey PRIVATE rotkey_io CLI11::CLI11 Threads::Threads)
+target_link_libraries(rotkey PRIVATE rotkey_io CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 
 if(ROTKEY_FUZZ)
   add_subdirectory(fuzz)

@@ -9,11 +9,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "rotkey/io/format.hpp"
+#include "rotkey/io/gltf.hpp"
 
 extern char** environ;
 
@@ -27,7 +30,8 @@ void takeManyInputs(CLI::App* sub, std::vector<std::string>& inputs) {
   sub->get_option("-o")->description("Output folder (created if missing); each input writes <stem>.<ext> there");
 }
 
-// The arguments after the batch subcommand's name, less the inputs, -o and batch's own -j.
+// The arguments after the batch subcommand's name, less the inputs, -o, --report (each worker
+// gets its own) and batch's own -j.
 std::vector<std::string> forwardedArguments(int argc, char** argv, const std::string& command,
                                             const std::vector<std::string>& inputs) {
   std::vector<std::string> out;
@@ -35,11 +39,12 @@ std::vector<std::string> forwardedArguments(int argc, char** argv, const std::st
   while (at < argc && std::string(argv[at]) != command) ++at;
   for (++at; at < argc; ++at) {
     const std::string a = argv[at];
-    if (a == "-o" || a == "--output" || a == "-j" || a == "--jobs") {
+    if (a == "-o" || a == "--output" || a == "-j" || a == "--jobs" || a == "--report") {
       ++at;
       continue;
     }
-    if (a.rfind("--output=", 0) == 0 || a.rfind("--jobs=", 0) == 0 || (a.rfind("-o", 0) == 0 && a.size() > 2 && a[2] != '-') ||
+    if (a.rfind("--output=", 0) == 0 || a.rfind("--jobs=", 0) == 0 || a.rfind("--report=", 0) == 0 ||
+        (a.rfind("-o", 0) == 0 && a.size() > 2 && a[2] != '-') ||
         (a.rfind("-j", 0) == 0 && a.size() > 2)) {
       continue;
     }
@@ -51,6 +56,7 @@ std::vector<std::string> forwardedArguments(int argc, char** argv, const std::st
 
 struct Job {
   std::string input, output;
+  std::string report;  // the worker's report, in the batch's own temporary folder
   pid_t pid = -1;
   int messages_fd = -1;
   int exit_code = 0;
@@ -63,6 +69,48 @@ std::string readAll(int fd) {
   char buffer[4096];
   for (ssize_t n; (n = ::read(fd, buffer, sizeof buffer)) > 0;) out.append(buffer, static_cast<size_t>(n));
   return out;
+}
+
+// Refuses (kOutputFailed) any output or the report naming a file some input reads or another
+// output writes, as one command would, across the inputs: their buffers too.
+Status checkJobPaths(const std::vector<Job>& jobs, bool embed, const std::string& report) {
+  std::vector<io::NamedPath> reads, writes;
+  for (const Job& job : jobs) {
+    const std::string owner = "the input " + job.input;
+    reads.push_back({job.input, owner, owner});
+    const Result<io::Format> format = io::resolveFormat(job.input, "", "--from");
+    if (format.ok() && (format.value() == io::Format::kGltf || format.value() == io::Format::kGlb)) {
+      for (io::NamedPath& file : io::externalFilesOf(job.input, format.value() == io::Format::kGlb, owner)) reads.push_back(std::move(file));
+    }
+  }
+  for (const Job& job : jobs) {
+    const Result<io::Format> format = io::resolveFormat(job.output, "", "--to");
+    const std::vector<io::NamedPath> own{{job.input, "the input " + job.input, "the input " + job.input}};
+    addWrites(writes, job.output, format.ok() ? format.value() : io::Format::kGlb, embed, "the output", &own);
+  }
+  if (!report.empty()) addWrites(writes, report, io::Format::kJson, false, "--report", nullptr);
+  return io::checkNothingWrittenIsRead(reads, writes);
+}
+
+// One report of every worker's channels, each naming its input: {"channels": [...]}, one
+// channel per line, as resample's. Workers that failed wrote none.
+std::string mergedReport(const std::vector<Job>& jobs) {
+  using json = nlohmann::ordered_json;
+  std::string out = "{\"channels\": [";
+  size_t count = 0;
+  for (const Job& job : jobs) {
+    std::ifstream file(job.report, std::ios::binary);
+    if (!file) continue;
+    const json report = json::parse(file, nullptr, false);
+    if (!report.is_object() || !report.contains("channels") || !report["channels"].is_array()) continue;
+    for (const json& channel : report["channels"]) {
+      json named = json::object();
+      named["input"] = job.input;
+      for (const auto& item : channel.items()) named[item.key()] = item.value();
+      out += (count++ > 0 ? ",\n  " : "\n  ") + named.dump();
+    }
+  }
+  return out + (count == 0 ? "]}\n" : "\n]}\n");
 }
 
 }  // namespace
@@ -86,10 +134,8 @@ int runBatch(const BatchOptions& options, const CommonOptions& common, const CLI
   const std::string command = convert ? "convert" : "resample";
   const std::string folder = convert ? options.convert.output : options.resample.output;
   const std::string to = convert ? options.convert.to : options.resample.to;
-
-  std::error_code error;
-  std::filesystem::create_directories(folder, error);
-  if (!std::filesystem::is_directory(folder)) return reportError("", {Code::kOutputFailed, "", "cannot create the output folder " + folder});
+  const std::string report = convert ? std::string() : options.resample.report;
+  const bool embed = convert ? options.convert.embed : options.resample.embed;
 
   std::vector<Job> jobs;
   std::map<std::string, std::string> claimed;
@@ -109,6 +155,19 @@ int runBatch(const BatchOptions& options, const CommonOptions& common, const CLI
     job.output = output;
     jobs.push_back(job);
   }
+  if (Status aliased = checkJobPaths(jobs, embed, report); !aliased.ok()) return reportError("", aliased);
+
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (!std::filesystem::is_directory(folder)) return reportError("", {Code::kOutputFailed, "", "cannot create the output folder " + folder});
+  // Each worker writes its report into a folder of the batch's own, merged into one at the end.
+  std::string reports;
+  if (!report.empty()) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "rotkey-batch-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) return reportError("", {Code::kOutputFailed, "", "cannot create a temporary folder for the reports"});
+    reports = pattern;
+    for (size_t n = 0; n < jobs.size(); ++n) jobs[n].report = reports + "/" + std::to_string(n) + ".json";
+  }
 
   const std::vector<std::string> forwarded = forwardedArguments(argc, argv, command, options.inputs);
   const size_t workers = options.jobs > 0 ? static_cast<size_t>(options.jobs) : std::max(1u, std::thread::hardware_concurrency());
@@ -122,6 +181,7 @@ int runBatch(const BatchOptions& options, const CommonOptions& common, const CLI
       if (common.quiet) args.push_back("-q");
       if (common.verbose) args.push_back("-v");
       args.insert(args.end(), {command, job.input, "-o", job.output});
+      if (!job.report.empty()) args.insert(args.end(), {"--report", job.report});
       args.insert(args.end(), forwarded.begin(), forwarded.end());
       std::vector<char*> raw;
       for (std::string& a : args) raw.push_back(a.data());
@@ -169,6 +229,14 @@ int runBatch(const BatchOptions& options, const CommonOptions& common, const CLI
     std::cerr << job.messages;
     worst = std::max(worst, job.exit_code);
     failed += job.exit_code != 0;
+  }
+  if (!reports.empty()) {
+    const std::string merged = mergedReport(jobs);
+    std::filesystem::remove_all(reports, error);
+    if (Status written = io::writeOutputs({{report, merged}}); !written.ok()) {
+      reportError("", written);
+      worst = std::max(worst, static_cast<int>(Code::kOutputFailed));
+    }
   }
   if (!common.quiet || failed) {
     std::cerr << "rotkey: batch " << command << ": " << jobs.size() << " inputs, " << jobs.size() - failed << " written";

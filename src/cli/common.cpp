@@ -27,7 +27,7 @@ void reportWarning(const CommonOptions& common, const std::string& file, const s
 }
 
 void reportNote(const CommonOptions& common, const std::string& what) {
-  if (!common.quiet) std::cerr << "rotkey: note: " << what << '\n';
+  if (common.verbose && !common.quiet) std::cerr << "rotkey: note: " << what << '\n';
 }
 
 void reportVerbose(const CommonOptions& common, const std::string& what) {
@@ -91,6 +91,26 @@ Result<LoadedInput> loadInput(const std::string& path, const LoadOptions& option
     }
   }
   return Status{Code::kInvalidInput, "", "unknown format"};
+}
+
+void addReads(std::vector<io::NamedPath>& reads, const std::string& path, const LoadedInput& input, const std::string& role) {
+  const std::string owner = role + " " + displayName(path);
+  reads.push_back({path, owner, owner});
+  if (input.asset != nullptr && (input.format == io::Format::kGltf || input.format == io::Format::kGlb)) {
+    for (io::NamedPath& file : io::externalFiles(*input.asset, owner)) reads.push_back(std::move(file));
+  }
+}
+
+void addWrites(std::vector<io::NamedPath>& writes, const std::string& path, io::Format format, bool embed,
+               const std::string& role, const std::vector<io::NamedPath>* replaceable) {
+  std::string in_place;
+  for (size_t n = 0; replaceable != nullptr && n < replaceable->size() && path != "-"; ++n) {
+    const io::NamedPath& read = (*replaceable)[n];
+    const bool an_input = read.what == read.in_place_of;  // not one of its buffers
+    if (an_input && io::sameFile({path, ""}, true, read, false)) in_place = read.in_place_of;
+  }
+  writes.push_back({path, role + " " + path, in_place});
+  if (format == io::Format::kGltf && !embed && path != "-") writes.push_back({io::gltfBinPath(path), "the buffer of " + role + " " + path, in_place});
 }
 
 }  // namespace rotkey::cli

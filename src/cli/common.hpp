@@ -22,7 +22,8 @@ struct CommonOptions {
 int reportError(const std::string& file, const Status& status);
 // "rotkey: warning: FILE: WHAT", unless quiet.
 void reportWarning(const CommonOptions& common, const std::string& file, const std::string& what);
-// "rotkey: note: ..." (what was done that the user should know of), unless quiet.
+// "rotkey: note: ..." (what was done that the user may want to know of), only with -v: by
+// default rotkey prints errors, and warnings about what changes what the user gets.
 void reportNote(const CommonOptions& common, const std::string& what);
 // "rotkey: ..." progress detail, only with -v.
 void reportVerbose(const CommonOptions& common, const std::string& what);
@@ -47,5 +48,15 @@ struct LoadOptions {
   bool defer_gltf_values = false;
 };
 Result<LoadedInput> loadInput(const std::string& path, const LoadOptions& options);
+
+// The paths behind the check that nothing written is read (io::checkNothingWrittenIsRead):
+// an input (`role`: "the input", "the --into asset") and every file its glTF names beside it,
+// all in_place_of "ROLE NAME".
+void addReads(std::vector<io::NamedPath>& reads, const std::string& path, const LoadedInput& input, const std::string& role);
+// An output and, for a .gltf that is neither embedded nor standard output, the .bin beside it.
+// With `replaceable` (the reads of addReads), an output that is one of those inputs replaces
+// it in place, with its buffers (in_place_of that input's).
+void addWrites(std::vector<io::NamedPath>& writes, const std::string& path, io::Format format, bool embed,
+               const std::string& role, const std::vector<io::NamedPath>* replaceable);
 
 }  // namespace rotkey::cli

@@ -66,11 +66,16 @@ int runConvert(const ConvertOptions& options, const CommonOptions& common) {
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : input_name, loaded.status());
   for (const std::string& warning : loaded.value().warnings) reportWarning(common, input_name, warning);
   LoadedInput input = std::move(loaded).value();
+  std::vector<io::NamedPath> reads, writes;
+  addReads(reads, options.input, input, "the input");
   if (!options.into.empty()) {
     Result<LoadedInput> merged = mergeInto(std::move(input), options.into, load, common);
     if (!merged.ok()) return reportError(merged.status().code == Code::kUsage ? "" : options.into, merged.status());
     input = std::move(merged).value();
+    addReads(reads, options.into, input, "the --into asset");
   }
+  addWrites(writes, options.output, output_format.value(), options.embed, "-o", &reads);
+  if (Status aliased = io::checkNothingWrittenIsRead(reads, writes); !aliased.ok()) return reportError("", aliased);
 
   const double tolerance_rad = options.tolerance_deg * kPi / 180.0;
   const OutputKind kind = json_output ? OutputKind::kKeyframes : OutputKind::kGltf;

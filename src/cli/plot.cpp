@@ -112,6 +112,10 @@ int runPlot(const PlotOptions& options, const CommonOptions& common) {
   Result<LoadedInput> loaded = loadInput(options.input, {options.from, options.allow_outside_paths, 1.0, false});
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : name, loaded.status());
   for (const std::string& warning : loaded.value().warnings) reportWarning(common, name, warning);
+  std::vector<io::NamedPath> reads, writes;
+  addReads(reads, options.input, loaded.value(), "the input");
+  addWrites(writes, options.output, io::Format::kJson, false, "-o", nullptr);
+  if (Status aliased = io::checkNothingWrittenIsRead(reads, writes); !aliased.ok()) return reportError("", aliased);
 
   std::vector<const Track*> tracks;
   for (const Track& t : loaded.value().clip.tracks) {

@@ -97,6 +97,11 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : input_name, loaded.status());
   for (const std::string& warning : loaded.value().warnings) reportWarning(common, input_name, warning);
   LoadedInput& input = loaded.value();
+  std::vector<io::NamedPath> reads, writes;
+  addReads(reads, options.input, input, "the input");
+  addWrites(writes, options.output, output_format.value(), options.embed, "-o", &reads);
+  if (!options.report.empty()) addWrites(writes, options.report, io::Format::kJson, false, "--report", nullptr);
+  if (Status aliased = io::checkNothingWrittenIsRead(reads, writes); !aliased.ok()) return reportError("", aliased);
 
   std::map<std::string, std::pair<double, double>> spans;
   std::map<std::string, std::string> names;  // for messages

@@ -417,4 +417,68 @@ Status checkStandardOutputIsNotAnInput(const std::vector<std::string>& inputs, c
   return Status::success();
 }
 
+namespace {
+
+// What a path names: its device and inode if it exists ("-" is standard input or output), and
+// its absolute path with links resolved as far as it exists.
+struct FileIdentity {
+  bool exists = false;
+  bool device = false;  // a character device
+  dev_t dev = 0;
+  ino_t ino = 0;
+  std::string resolved;
+};
+
+FileIdentity identify(const NamedPath& named, bool written) {
+  FileIdentity id;
+  struct stat info {};
+  const bool found = named.path == "-" ? ::fstat(written ? STDOUT_FILENO : STDIN_FILENO, &info) == 0
+                                       : ::stat(named.path.c_str(), &info) == 0;
+  if (found) {
+    id.exists = true;
+    id.device = S_ISCHR(info.st_mode);
+    id.dev = info.st_dev;
+    id.ino = info.st_ino;
+  }
+  if (named.path != "-") {
+    std::error_code error;
+    const std::filesystem::path resolved = std::filesystem::weakly_canonical(std::filesystem::absolute(named.path, error), error);
+    id.resolved = error ? std::filesystem::absolute(named.path).lexically_normal().string() : resolved.string();
+  }
+  return id;
+}
+
+bool sameIdentity(const FileIdentity& a, const FileIdentity& b) {
+  if (a.device || b.device) return false;
+  if (a.exists && b.exists) return a.dev == b.dev && a.ino == b.ino;
+  return !a.resolved.empty() && a.resolved == b.resolved;
+}
+
+}  // namespace
+
+bool sameFile(const NamedPath& a, bool a_written, const NamedPath& b, bool b_written) {
+  return sameIdentity(identify(a, a_written), identify(b, b_written));
+}
+
+Status checkNothingWrittenIsRead(const std::vector<NamedPath>& reads, const std::vector<NamedPath>& writes) {
+  std::vector<FileIdentity> read_ids, write_ids;
+  for (const NamedPath& read : reads) read_ids.push_back(identify(read, false));
+  for (const NamedPath& write : writes) write_ids.push_back(identify(write, true));
+  const auto name = [](const NamedPath& p) { return p.path == "-" ? std::string("standard output") : p.path; };
+  for (size_t w = 0; w < writes.size(); ++w) {
+    for (size_t r = 0; r < reads.size(); ++r) {
+      if (!writes[w].in_place_of.empty() && writes[w].in_place_of == reads[r].in_place_of) continue;
+      if (sameIdentity(write_ids[w], read_ids[r])) {
+        return outputError(name(writes[w]) + " (" + writes[w].what + ")", "it is " + reads[r].what + ", which this command reads");
+      }
+    }
+    for (size_t other = 0; other < w; ++other) {
+      if (sameIdentity(write_ids[w], write_ids[other])) {
+        return outputError(name(writes[w]) + " (" + writes[w].what + ")", "it is " + writes[other].what + " too");
+      }
+    }
+  }
+  return Status::success();
+}
+
 }  // namespace rotkey::io

@@ -479,9 +479,7 @@ class Writer {
     document_["buffers"] = json::array({buffer});
   }
 
-  std::string binName() const {
-    return std::filesystem::path(options_.output_path).stem().string() + ".bin";
-  }
+  std::string binName() const { return std::filesystem::path(gltfBinPath(options_.output_path)).filename().string(); }
 
   std::vector<OutputFile> files() {
     const size_t bin_size = binary_.size();  // padded by finishBuffers
@@ -492,8 +490,7 @@ class Writer {
     }
     const bool separate_bin = bin_size > 0 && !options_.embed && options_.output_path != "-";
     if (separate_bin) {
-      const std::filesystem::path path = std::filesystem::path(options_.output_path).parent_path() / binName();
-      out.push_back({path.string(), {}, binary_.takePieces()});
+      out.push_back({gltfBinPath(options_.output_path), {}, binary_.takePieces()});
     }
     out.push_back({options_.output_path, document_.dump(2) + "\n"});
     return out;

@@ -42,10 +42,13 @@ def test_same_input_gives_byte_identical_output():
     assert len(outputs) == 1
 
 
-def test_inserted_keys_are_reported(tmp_path):
-    code, _, err = run("convert", SAMPLE, "-o", tmp_path / "o.json", "--rotation", "quaternion")
+def test_inserted_keys_are_reported_with_v_only(tmp_path):
+    code, _, err = run("-v", "convert", SAMPLE, "-o", tmp_path / "o.json", "--rotation", "quaternion")
     assert code == 0
     assert 'rotkey: note: "Hips" rotation in "Wave": linear keys cannot be carried into this representation;' in err
+    # Without -v a note is not printed: rotkey says nothing when all went as asked.
+    code, _, err = run("convert", SAMPLE, "-o", tmp_path / "o.json", "--rotation", "quaternion")
+    assert (code, err) == (0, "")
 
 
 def test_gimbal_lock_proximity_is_a_warning_and_quiet_silences_it(tmp_path):

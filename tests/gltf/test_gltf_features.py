@@ -95,7 +95,7 @@ def test_cubicspline_round_trips_exactly_and_through_quaternion_json(tmp_path):
 
 def test_cubicspline_into_euler_json_is_sampled_within_tolerance(tmp_path):
     source = cubic_asset(tmp_path)
-    code, _, err = run("convert", source, "-o", tmp_path / "euler.json", "--rotation", "euler", "--order", "ZXY", "--tolerance", "0.05")
+    code, _, err = run("-v", "convert", source, "-o", tmp_path / "euler.json", "--rotation", "euler", "--order", "ZXY", "--tolerance", "0.05")
     assert code == 0, err
     assert "cubicspline keys cannot be carried into this representation" in err
     after = convert_and_check(tmp_path / "euler.json", tmp_path / "back.glb", "--into", source)
@@ -167,8 +167,10 @@ def test_into_applies_tracks_by_node_name_and_replaces_channels(tmp_path):
     # The same node and path in an animation the asset has: that channel is replaced, with a note.
     write_json(source, {"version": 1, "tracks": [dict(track, animation="Walk")]})
     code, _, err = run("convert", source, "--into", model, "-o", out)
+    assert (code, err) == (0, "")  # notes only with -v
+    code, _, err = run("-v", "convert", source, "--into", model, "-o", out)
     assert code == 0, err
-    assert err == f'rotkey: note: {model}: the rotation channel of node "{joint}" in "Walk" is replaced\n'
+    assert err == f'rotkey: note: {model}: the rotation channel of node "{joint}" in "Walk" is replaced\nrotkey: wrote {out}\n'
     after = Asset(str(out))
     replaced = [c for c in after.channels() if c["animation"] == walk and c["node"] == node and c["path"] == "rotation"]
     assert len(replaced) == 1 and len(replaced[0]["times"]) == 2

@@ -89,4 +89,26 @@ class PendingOutputs {
 // would write into what it reads, in place. Call it before reading the inputs.
 Status checkStandardOutputIsNotAnInput(const std::vector<std::string>& inputs, const std::vector<std::string>& outputs);
 
+// A path a command reads or writes, and what it is to the command, for messages: {"in.glb",
+// "the input in.glb"}, {"b.bin", "buffers[0] of the input x.gltf"}, {"r.json", "--report r.json"}.
+struct NamedPath {
+  std::string path;  // "-": standard input among reads, standard output among writes
+  std::string what;
+  // Reads: the input this is (itself or one of its buffers). Writes: the input that this output
+  // replaces in place (-o naming the input, and the .bin beside it). A write may replace the
+  // reads of the input it names, the one pairing allowed: the input was read whole before.
+  std::string in_place_of = {};
+};
+
+// Whether `a` and `b` name one file after resolving links: the same device and inode where both
+// exist, else the same absolute path once ".", ".." and the links of its existing part are
+// resolved. Character devices (/dev/null) are no file: writing twice there destroys nothing.
+bool sameFile(const NamedPath& a, bool a_written, const NamedPath& b, bool b_written);
+
+// Refuses (kOutputFailed) a written path that names the same file as a read one or as another
+// written one, naming both: nothing rotkey writes may destroy what it reads or writes besides.
+// A write and a read of the same in_place_of are allowed. Call it before anything is written.
+// Cost: a stat (and for missing files a path resolution) per path, a comparison per pair.
+Status checkNothingWrittenIsRead(const std::vector<NamedPath>& reads, const std::vector<NamedPath>& writes);
+
 }  // namespace rotkey::io

@@ -128,6 +128,17 @@ bool sameGltfChannel(const Track& a, const Track& b);
 // Errors: targets that name no node (all listed), names shared by several nodes.
 Status bindTracksToNodes(Clip& clip, const GltfAsset& asset);
 
+// The files the asset reads beside it (external buffers and images), as paths from the working
+// folder, each named for messages as "buffers[0] of OWNER (PATH)", OWNER being what the asset
+// is to the command ("the input x.gltf"). Buffers are in_place_of OWNER.
+std::vector<NamedPath> externalFiles(const GltfAsset& asset, const std::string& owner);
+// The same for the .gltf (or, `binary`, .glb) file at `path`, from its JSON alone, without
+// loading it; a file that cannot be read or parsed names none (loading it will say why).
+std::vector<NamedPath> externalFilesOf(const std::string& path, bool binary, const std::string& owner);
+
+// The .bin a .gltf output at `output_path` writes beside it (unless embedded or on standard output).
+std::string gltfBinPath(const std::string& output_path);
+
 // The number of nodes of the asset and the name of one (empty when unnamed).
 size_t nodeCount(const GltfAsset& asset);
 std::string nodeName(const GltfAsset& asset, size_t node);
