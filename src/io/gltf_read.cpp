@@ -464,6 +464,7 @@ Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options) {
     const std::string where = parse_error != nullptr ? lineAndColumn(json_text, parse_error->byte == 0 ? 0 : parse_error->byte - 1) : "";
     return invalidInput(where, "not valid glTF JSON: " + reason);
   }
+  if (Status unique = checkUniqueKeys(json_text); !unique.ok()) return unique;
   if (!asset->document.is_object()) {
     const std::string kind = asset->document.is_array() ? "an array" : std::string("a ") + asset->document.type_name();
     return invalidInput("/", "not a glTF asset (the JSON is " + kind + ", not an object)");

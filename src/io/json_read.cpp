@@ -454,6 +454,7 @@ Result<Clip> readKeyframesJson(const std::string& text, Warnings* warnings) {
     }
     return invalidInput(at == std::string::npos ? "" : lineAndColumn(text, at), "not valid JSON: " + reason);
   }
+  if (Status unique = checkUniqueKeys(text); !unique.ok()) return unique;
   if (!document.is_object()) return invalidInput("/", "expected a JSON object with \"version\" and \"tracks\", got " + typeName(document));
   for (const auto& item : document.items()) {
     if (item.key() != "version" && item.key() != "tracks" && item.key() != "fps") {

@@ -1,5 +1,9 @@
 #include "json_text.hpp"
 
+#include <nlohmann/json.hpp>
+#include <unordered_map>
+#include <vector>
+
 #include "rotkey/io/json.hpp"
 
 namespace rotkey::io {
@@ -34,6 +38,59 @@ Status checkJsonDepth(std::string_view text) {
       }
     } else if (c == ']' || c == '}') {
       --depth;
+    }
+  }
+  return Status::success();
+}
+
+namespace {
+
+// A pointer token (RFC 6901): "~" and "/" escaped.
+std::string pointerToken(const std::string& key) {
+  std::string out;
+  for (const char c : key) out += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+  return out;
+}
+
+}  // namespace
+
+Status checkUniqueKeys(std::string_view text) {
+  struct Frame {
+    bool object = false;
+    bool expect_key = false;
+    size_t index = 0;                                  // in an array: the element's
+    std::string key;                                   // in an object: the member's
+    std::unordered_map<std::string, size_t> offsets;  // in an object: where each key is
+  };
+  std::vector<Frame> frames;
+  for (size_t n = 0; n < text.size(); ++n) {
+    const char c = text[n];
+    if (c == '"') {
+      const size_t begin = n;
+      bool escaped = false;
+      for (++n; n < text.size() && text[n] != '"'; ++n) {
+        if (text[n] == '\\') ++n, escaped = true;
+      }
+      if (frames.empty() || !frames.back().object || !frames.back().expect_key) continue;
+      Frame& frame = frames.back();
+      frame.expect_key = false;
+      const std::string_view token = text.substr(begin, n + 1 - begin);
+      frame.key = escaped ? nlohmann::json::parse(token, nullptr, false).get<std::string>() : std::string(token.substr(1, token.size() - 2));
+      auto [first, inserted] = frame.offsets.emplace(frame.key, begin);
+      if (inserted) continue;
+      std::string pointer;
+      for (const Frame& f : frames) pointer += "/" + (f.object ? pointerToken(f.key) : std::to_string(f.index));
+      return invalidInput(pointer, "the key \"" + frame.key + "\" is given twice (" + lineAndColumn(text, first->second) +
+                                       " and " + lineAndColumn(text, begin) + "): JSON keys must be unique");
+    }
+    if (c == '{' || c == '[') {
+      frames.emplace_back().object = c == '{';
+      frames.back().expect_key = c == '{';
+    } else if ((c == '}' || c == ']') && !frames.empty()) {
+      frames.pop_back();
+    } else if (c == ',' && !frames.empty()) {
+      if (frames.back().object) frames.back().expect_key = true;
+      else ++frames.back().index;
     }
   }
   return Status::success();

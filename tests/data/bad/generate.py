@@ -71,6 +71,7 @@ emit("json/axis_angle_short.json", keyframes(rotation="axis-angle", values=[[0, 
 emit("json/unknown_interpolation.json", keyframes(interpolation="cubic"), GOOD, "/tracks/0/interpolation: unknown interpolation \"cubic\" (use step, linear, slerp, bezier, squad, nlerp or cubicspline)")
 emit("json/wrong_version.json", GOOD.replace('"version": 1', '"version": 7'), GOOD, "/version: unsupported version 7 (this reader understands version 1)")
 emit("json/deep_nesting.json", '{"version": 1, "tracks": ' + "[" * 200000 + "]" * 200000 + "}", GOOD, "line 1, column 89: JSON nested deeper than 64 levels")
+emit("json/duplicate_key.json", GOOD[:-1] + ', "tracks": []}', GOOD, "/tracks: the key \"tracks\" is given twice (line 1, column 16 and line 1, column 182): JSON keys must be unique")
 emit("json/syntax_error.json", GOOD[:-20], GOOD, "line 1, column 161: not valid JSON: syntax error while parsing array - unexpected end of input; expected ']'")
 
 # --- BVH ---------------------------------------------------------------------------------------
@@ -190,6 +191,7 @@ emit("gltf/interpolation_null.gltf", gltf(lambda d: sampler(d).update(interpolat
 emit("gltf/not_an_object.gltf", "[]", GLTF, "/: not a glTF asset (the JSON is an array, not an object)")
 emit("gltf/a_number.gltf", "42", GLTF, "/: not a glTF asset (the JSON is a number, not an object)")
 emit("gltf/not_json.gltf", "glTF\x02\x00\x00\x00", GLTF, "line 1, column 1: not valid glTF JSON: syntax error while parsing value - invalid literal; last read: 'g'")
+emit("gltf/duplicate_key.gltf", GLTF[:-2] + ',\n "animations": []\n}', GLTF, "/animations: the key \"animations\" is given twice (line 56, column 2 and line 76, column 2): JSON keys must be unique")
 with open(os.path.join(HERE, "gltf", "twins", "buffer.bin"), "wb") as f:
     f.write(BINARY)
 
