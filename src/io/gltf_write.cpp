@@ -175,6 +175,7 @@ class Writer {
       if (inserted) nodes.push_back({{"name", t.target}});
       track_nodes_[n] = it->second;
     }
+    if (nodes.empty()) return Status::success();  // glTF has no empty scenes: an asset of nothing
     json roots = json::array();
     for (size_t n = 0; n < nodes.size(); ++n) roots.push_back(n);
     document_["scene"] = 0;

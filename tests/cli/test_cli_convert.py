@@ -4,7 +4,7 @@ import os
 
 import pytest
 
-from rotkey_test_support import SOURCE_DIR, run, write_json
+from rotkey_test_support import SOURCE_DIR, run, validate, write_json
 
 SAMPLE = os.path.join(SOURCE_DIR, "samples", "wave.json")
 
@@ -177,3 +177,14 @@ def test_help_and_version():
     assert code == 0 and b"Example: rotkey convert" in stdout
     code, stdout, _ = run("--version")
     assert code == 0 and stdout.startswith(b"rotkey ")
+
+
+def test_a_clip_without_tracks_makes_a_valid_asset_that_reads_back(tmp_path):
+    source = write_json(tmp_path / "empty.json", {"version": 1, "tracks": []})
+    for name, command in (("e.glb", ["convert"]), ("e.gltf", ["convert"]), ("r.glb", ["resample", "--fps", "10"])):
+        code, _, err = run(command[0], source, "-o", tmp_path / name, *command[1:])
+        assert (code, err) == (0, "")
+        assert validate(tmp_path / name)[str(tmp_path / name)]["errors"] == 0  # no EMPTY_ENTITY scene or nodes
+        code, out, err = run("convert", tmp_path / name, "-o", "-", "--to", "json")
+        assert (code, err) == (0, "")
+        assert json.loads(out) == {"version": 1, "tracks": []}
