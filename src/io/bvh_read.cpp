@@ -2,6 +2,7 @@
 #include <charconv>
 #include <cmath>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "rotkey/io/bvh.hpp"
 #include "rotkey/number_format.hpp"
@@ -94,6 +95,7 @@ class Parser {
       token = lexer_.next();
     }
     if (token != "MOTION") return fail(lexer_.tokenLine(), token.empty() ? "no MOTION section" : "expected MOTION or ROOT" + got(token));
+    nameEndSites();
     if (Status s = motion(); !s.ok()) return s;
     return std::move(clip_);
   }
@@ -164,7 +166,6 @@ class Parser {
     std::string_view token = lexer_.next();
     if (token != "Site") return fail(lexer_.tokenLine(), "expected \"End Site\"" + got(token));
     BvhJoint site;
-    site.name = clip_.joints[parent].name + "_End";
     site.parent = static_cast<int>(parent);
     site.end_site = true;
     token = lexer_.next();
@@ -180,6 +181,22 @@ class Parser {
     }
     clip_.joints.push_back(site);
     return Status::success();
+  }
+
+  // An End Site is named after its joint, PARENT_End, or PARENT_End2, 3, ... where a joint (or
+  // another End Site) has that name: names become glTF nodes and JSON targets, and must differ.
+  void nameEndSites() {
+    std::unordered_set<std::string> taken;
+    for (const BvhJoint& j : clip_.joints) {
+      if (!j.end_site) taken.insert(j.name);
+    }
+    for (BvhJoint& site : clip_.joints) {
+      if (!site.end_site) continue;
+      const std::string base = clip_.joints[site.parent].name + "_End";
+      site.name = base;
+      for (int n = 2; taken.count(site.name); ++n) site.name = base + std::to_string(n);
+      taken.insert(site.name);
+    }
   }
 
   Status channels(size_t index) {
@@ -274,6 +291,8 @@ class Parser {
 }  // namespace
 
 Result<BvhClip> readBvh(std::string_view text, const BvhReadOptions& options, Warnings* warnings) {
+  constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";  // editors on Windows write one
+  if (text.substr(0, kByteOrderMark.size()) == kByteOrderMark) text.remove_prefix(kByteOrderMark.size());
   return Parser(text, options, warnings).parse();
 }
 

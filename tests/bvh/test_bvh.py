@@ -258,3 +258,34 @@ def test_a_lying_frame_count_allocates_nothing_for_it(tmp_path):
     assert result.returncode == 0, result.stderr
     assert b"the header says Frames: 300000000 but the file has 1 frame lines" in result.stderr
     assert_no_new_errors(validate(tmp_path / "o.glb")[str(tmp_path / "o.glb")])
+
+
+def test_an_end_site_never_takes_a_joints_name_and_the_json_goes_into_the_glb(tmp_path):
+    """Arm's End Site would be Arm_End, the name of a real joint beside it: it becomes Arm_End2,
+    so that the glTF nodes' names are unique and the clip's JSON can go --into its GLB."""
+    clip = tmp_path / "clash.bvh"
+    clip.write_text(MIXED.replace("    JOINT Arm\n", "    JOINT Arm_End\n    {\n      OFFSET 0 1 0\n      CHANNELS 1 Xrotation\n"
+                                  "      End Site\n      {\n        OFFSET 1 0 0\n      }\n    }\n    JOINT Arm\n", 1)
+                    .replace("\n1 2 3 10 20 30 45 -30 60 0 11 0 90 -45", "\n1 2 3 10 20 30 45 -30 60 0 11 0 5 90 -45")
+                    .replace("\n4 5 6 -170 80 175 170 85 -170 1 9 -1 -90 135", "\n4 5 6 -170 80 175 170 85 -170 1 9 -1 6 -90 135"))
+    glb, clip_json = tmp_path / "c.glb", tmp_path / "c.json"
+    for out in (glb, clip_json):
+        code, _, err = run("convert", clip, "-o", out)
+        assert (code, err) == (0, "")
+    names = [n["name"] for n in Asset(str(glb)).doc["nodes"]]
+    assert sorted(names) == sorted(["Root", "Spine", "Arm_End", "Arm_End_End", "Arm", "Arm_End2"])
+    code, _, err = run("convert", clip_json, "--into", glb, "-o", tmp_path / "back.glb")
+    assert (code, err) == (0, "")
+
+
+def test_a_byte_order_mark_is_read_past(tmp_path):
+    clip = tmp_path / "bom.bvh"
+    clip.write_bytes(b"\xef\xbb\xbf" + MIXED.encode())
+    plain = tmp_path / "plain.bvh"
+    plain.write_text(MIXED)
+    outputs = []
+    for source in (clip, plain):
+        code, out, err = run("convert", source, "-o", "-", "--to", "json")
+        assert (code, err) == (0, "")
+        outputs.append(out)
+    assert outputs[0] == outputs[1]
