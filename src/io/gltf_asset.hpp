@@ -19,6 +19,7 @@ struct GltfAsset {
   nlohmann::ordered_json document;  // the JSON as read, untouched, keys in file order
   std::vector<SharedBytes> buffers;  // the data of every buffer, as loaded (a GLB's BIN: a view of the file)
   std::string folder;          // the input's folder, for external images
+  bool allow_outside_paths = false;  // as read: whether an image outside `folder` may be read
   // Channels rotkey does not turn into tracks (no node, or a path such as KHR_animation_pointer's
   // "pointer"): written back as they were, with their samplers' accessors.
   struct PassThrough {

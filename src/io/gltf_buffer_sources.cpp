@@ -51,7 +51,8 @@ Status checkBufferSources(const json& document, const std::string& folder, bool 
       if (!image.is_object() || !image.contains("uri") || !image["uri"].is_string()) continue;
       const std::string uri = image["uri"].get<std::string>();
       if (isDataUri(uri)) continue;
-      Result<std::string> path = resolveRelativeUri(uri, "images[" + std::to_string(n) + "].uri", allow_outside_paths);
+      // Images pass through unread, wherever they are: the writer checks one it reads.
+      Result<std::string> path = resolveRelativeUri(uri, "images[" + std::to_string(n) + "].uri", true);
       if (!path.ok()) return path.status();
     }
   }

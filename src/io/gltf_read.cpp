@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -34,6 +35,10 @@ struct FileAccess {
   std::string refused;
   // What tinygltf is given for a GLB's BIN chunk, as the file kGlbBinName (see readGltf).
   Bytes* glb_bin = nullptr;
+  // External images, as tinygltf names them (folder/uri, normalised): rotkey passes them
+  // through unread, so tinygltf is served a byte for each instead of the file. One outside
+  // the folder is read only where the writer embeds it, if allowed then.
+  std::set<std::string> images = {};
 };
 
 constexpr const char* kGlbBinName = "rotkey-glb-bin-chunk";
@@ -49,9 +54,13 @@ bool insideFolder(const FileAccess& access, const std::string& path) {
   return !relative.empty() && *relative.begin() != "..";
 }
 
+bool isImage(const FileAccess& access, const std::string& path) {
+  return access.images.count(std::filesystem::path(path).lexically_normal().string()) > 0;
+}
+
 bool fileExists(const std::string& path, void* user) {
   auto* access = static_cast<FileAccess*>(user);
-  if (isGlbBin(*access, path)) return true;
+  if (isGlbBin(*access, path) || isImage(*access, path)) return true;
   struct stat info {};
   return insideFolder(*access, path) && ::stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
 }
@@ -65,6 +74,10 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
   if (isGlbBin(*access, path)) {
     out->swap(*access->glb_bin);
     access->glb_bin = nullptr;  // served once, to the buffer it stands for
+    return true;
+  }
+  if (isImage(*access, path)) {
+    out->assign(1, 0);
     return true;
   }
   if (!insideFolder(*access, path)) {
@@ -476,7 +489,11 @@ Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options) {
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(keepImageUndecoded, nullptr);
+  asset->allow_outside_paths = options.allow_outside_paths;
   FileAccess access{asset->folder, options.allow_outside_paths, options.max_buffer_bytes, 0, {}, nullptr};
+  for (const NamedPath& file : externalFiles(*asset, "the input")) {
+    if (file.in_place_of.empty()) access.images.insert(std::filesystem::path(file.path).lexically_normal().string());
+  }
   loader.SetFsCallbacks(tinygltf::FsCallbacks{fileExists, expandNothing, readWholeFile, writeNothing, &access});
   tinygltf::Model model;
   std::string err, warn;

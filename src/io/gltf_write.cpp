@@ -292,7 +292,9 @@ class Writer {
     return Status::success();
   }
 
-  // External images: embedded into a .glb, or given a path relative to the output's folder.
+  // External images: embedded into a .glb, as data: URIs into an --embed .gltf, or given a
+  // path relative to the output's folder. One outside the input's folder is read only if the
+  // input was read with --allow-outside-paths.
   Status relocateImages() {
     if (!document_.contains("images")) return Status::success();
     const std::filesystem::path out_folder = options_.output_path == "-" ? std::filesystem::path(".")
@@ -301,25 +303,36 @@ class Writer {
       json& image = document_["images"][n];
       if (!image.contains("uri") || !image["uri"].is_string() || isDataUri(image["uri"].get<std::string>())) continue;
       const std::string uri = image["uri"].get<std::string>();
-      Result<std::string> relative = resolveRelativeUri(uri, "images[" + std::to_string(n) + "].uri", true);
+      const std::string where = "images[" + std::to_string(n) + "].uri";
+      Result<std::string> relative = resolveRelativeUri(uri, where, true);
       if (!relative.ok()) return relative.status();
-      const std::filesystem::path source = std::filesystem::absolute(std::filesystem::path(base_->folder) / relative.value());
-      if (options_.binary) {
-        std::ifstream file(source, std::ios::binary);
-        const std::string mime = mimeTypeFor(source.string());
-        if (!file || mime.empty()) {
-          warnings_->push_back("images[" + std::to_string(n) + "]: " + (file ? "unknown image type of " : "cannot read ") + source.string() + ", its uri is kept as it was");
-          continue;
-        }
-        const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-        image.erase("uri");
-        image["mimeType"] = mime;
-        image["bufferView"] = views_.size();
-        views_.push_back(binary_.addCopy(bytes.data(), bytes.size()));
-      } else {
-        const std::filesystem::path moved = source.lexically_relative(out_folder);
+      const std::filesystem::path source = std::filesystem::absolute(std::filesystem::path(base_->folder) / relative.value()).lexically_normal();
+      const std::filesystem::path moved = source.lexically_relative(out_folder);
+      const auto re_point = [&] {
         if (!moved.empty()) image["uri"] = percentEncodePath(moved.generic_string());
+      };
+      if (!options_.binary && !options_.embed) {
+        re_point();
+        continue;
       }
+      if (Result<std::string> allowed = resolveRelativeUri(uri, where, base_->allow_outside_paths); !allowed.ok()) return allowed.status();
+      std::ifstream file(source, std::ios::binary);
+      const std::string mime = mimeTypeFor(source.string());
+      if (!file || mime.empty()) {
+        warnings_->push_back("images[" + std::to_string(n) + "]: " + (file ? "unknown image type of " : "cannot read ") + source.string() +
+                             ", so it is not embedded: its uri points at it");
+        re_point();
+        continue;
+      }
+      const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+      if (!options_.binary) {
+        image["uri"] = "data:" + mime + ";base64," + base64Encode(bytes);
+        continue;
+      }
+      image.erase("uri");
+      image["mimeType"] = mime;
+      image["bufferView"] = views_.size();
+      views_.push_back(binary_.addCopy(bytes.data(), bytes.size()));
     }
     return Status::success();
   }

@@ -2,6 +2,7 @@
 --report, batch outputs and report) is compared, links resolved, with every path it reads (the
 input, its buffers and images, the --into asset and its buffers) and with the others written. A
 clash is exit 4 with both named, and no file changes; -o naming the input replaces it in place."""
+import base64
 import hashlib
 import json
 import os
@@ -139,3 +140,32 @@ def test_batch_report_is_one_document_naming_each_input(tmp_path):
         assert [{k: v for k, v in c.items() if k != "input"} for c in channels[4:]] == json.loads(single)["channels"]
     assert sorted(os.listdir(tmp_path)) == ["a.json", "b.json", "one.json", "out", "rep.json"]
     assert sorted(os.listdir(tmp_path / "out")) == ["a.json", "b.json"]
+
+
+def test_a_gltf_written_elsewhere_reads_back_and_embed_makes_it_self_contained(tmp_path):
+    src = make_tree(tmp_path)
+    out = tmp_path / "out"
+    out.mkdir()
+    code, _, err = run("convert", src / "model.gltf", "-o", out / "o.gltf")
+    assert (code, err) == (0, "")
+    assert json.loads((out / "o.gltf").read_text())["images"] == [{"uri": "../src/skin.png"}]
+    code, _, err = run("inspect", out / "o.gltf")  # the image passes through unread
+    assert (code, err) == (0, "")
+    code, _, err = run("convert", src / "model.gltf", "-o", out / "e.gltf", "--embed")
+    assert (code, err) == (0, "")
+    document = json.loads((out / "e.gltf").read_text())
+    assert document["images"] == [{"uri": "data:image/png;base64," + base64.b64encode(PNG).decode()}]
+    assert document["buffers"][0]["uri"].startswith("data:application/octet-stream;base64,")
+    shutil.move(str(out / "e.gltf"), str(tmp_path / "moved.gltf"))
+    code, _, err = run("convert", tmp_path / "moved.gltf", "-o", tmp_path / "again.glb")
+    assert (code, err) == (0, "")
+    reports = validate(out / "o.gltf", tmp_path / "moved.gltf", tmp_path / "again.glb")
+    assert [r["errors"] for r in reports.values()] == [0, 0, 0]
+    # Reading the image outside the input's folder, to embed it, takes --allow-outside-paths.
+    code, _, err = run("convert", out / "o.gltf", "-o", out / "o.glb")
+    assert code == 2
+    assert err == (f"rotkey: error: {out / 'o.gltf'}: images[0].uri: URI \"../src/skin.png\" leaves the input's folder "
+                   "(use --allow-outside-paths to read it)\n")
+    assert sorted(os.listdir(out)) == ["o.bin", "o.gltf"]
+    code, _, err = run("convert", out / "o.gltf", "-o", out / "o.glb", "--allow-outside-paths")
+    assert (code, err) == (0, "")
