@@ -16,6 +16,10 @@ namespace rotkey {
 // and at 180° (the angle comes from atan2, not acos). Keys up to 120° apart, with u in
 // [−2, 3], are weighed by slerpWeights instead; unit keys give a unit result to rounding.
 Quat slerp(const Quat& a, const Quat& b, double u);
+// Slerp along the great circle from a through b as they are, without matching b's sign to a:
+// past a quarter turn apart on the 4-sphere (dot < 0) it takes the long way, as Shoemake's
+// constructions on sign-continuous keys mean. dot >= 0: slerp itself. Undefined for b = −a.
+Quat slerpAsGiven(const Quat& a, const Quat& b, double u);
 // Normalised linear interpolation on the short path.
 Quat nlerp(const Quat& a, const Quat& b, double u);
 
@@ -137,8 +141,8 @@ constexpr double kNarrowBezierSegmentBound = (1 + 8.0 / 3) * kNarrowSegmentTurnB
 // de Casteljau with slerp on (p0, p1, p2, p3), u in [0, 1].
 Quat bezierPoint(const Quat& p0, const Quat& p1, const Quat& p2, const Quat& p3, double u);
 
-// Squad (Shoemake 1987, as Cocos2d-x's Quaternion::squad): slerp(slerp(q_i, q_{i+1}, u),
-// slerp(s_i, s_{i+1}, u), 2u(1−u)) with s_i = q_i·exp(−(log(q_i⁻¹q_{i+1}) + log(q_i⁻¹q_{i−1}))/4),
+// Squad (Shoemake 1987): slerp(slerp(q_i, q_{i+1}, u), slerp(s_i, s_{i+1}, u), 2u(1−u)) with
+// every slerp as given (slerpAsGiven), and s_i = q_i·exp(−(log(q_i⁻¹q_{i+1}) + log(q_i⁻¹q_{i−1}))/4),
 // keys sign-continuous, end keys using themselves as their missing neighbour. Repeated keys
 // give a zero log, which exp maps back to the identity, never to a zero quaternion.
 std::vector<Quat> squadControls(const std::vector<Quat>& keys);

@@ -24,6 +24,13 @@ Quat slerp(const Quat& a, const Quat& b, double u) {
   return quatNormalize(quatMultiply(a, quatPow(relative, u)));
 }
 
+Quat slerpAsGiven(const Quat& a, const Quat& b, double u) {
+  if (quatDot(a, b) >= 0) return slerp(a, b, u);  // the short path is the given one
+  // Past a quarter turn on the 4-sphere: a⁻¹b has w < 0, and its power by u follows the arc
+  // through b itself (quatLog's angle is in [0, π], so the long way round, as given).
+  return quatNormalize(quatMultiply(a, quatPow(quatMultiply(quatConjugate(a), b), u)));
+}
+
 Quat nlerp(const Quat& a, const Quat& b, double u) {
   const Quat bb = quatDot(a, b) < 0 ? -b : b;
   return quatNormalize(a * (1 - u) + bb * u);
@@ -186,9 +193,11 @@ std::vector<Quat> squadControls(const std::vector<Quat>& keys) {
 }
 
 Quat squadPoint(const Quat& q0, const Quat& s0, const Quat& s1, const Quat& q1, double u) {
-  // The inner slerps must not flip signs on their own: s_i lies near q_i, and both pairs were
-  // made continuous beforehand, so the short path is the intended one.
-  return slerp(slerp(q0, q1, u), slerp(s0, s1, u), 2 * u * (1 - u));
+  // Shoemake's slerps are the great-circle arcs between the points as they are: the keys were
+  // made sign-continuous first, and s_i follows q_i's sign. A slerp taking the short path on
+  // its own flips an inner point where the two arcs' points are more than a quarter turn apart
+  // on the 4-sphere (keys far apart), and the curve jumps by up to 180° between two instants.
+  return slerpAsGiven(slerpAsGiven(q0, q1, u), slerpAsGiven(s0, s1, u), 2 * u * (1 - u));
 }
 
 }  // namespace rotkey

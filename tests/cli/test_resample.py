@@ -358,3 +358,63 @@ def test_a_report_changes_nothing_written_and_an_unmet_tolerance_is_warned_about
         assert_no_new_errors(validate(plain)[str(plain)])
     assert "the tolerance is not met" in err
     assert json.load(open(tmp_path / "report.json"))["channels"][0]["max_error_deg"] > 0.1
+
+
+def shoemake_squad(times, quats, at):
+    """Shoemake's squad written out in numpy, wxyz internally: keys made sign-continuous, then
+    s_i = q_i exp(-(log(q_i* q_i+1) + log(q_i* q_i-1)) / 4) and slerp(slerp(q_i, q_i+1, u),
+    slerp(s_i, s_i+1, u), 2u(1-u)), every slerp the plain great-circle formula."""
+    def mul(a, b):
+        return np.array([a[0] * b[0] - a[1:] @ b[1:], *(a[0] * b[1:] + b[0] * a[1:] + np.cross(a[1:], b[1:]))])
+
+    def conj(a):
+        return np.array([a[0], *-a[1:]])
+
+    def log(a):
+        s = np.linalg.norm(a[1:])
+        return a[1:] * (np.arctan2(s, a[0]) / s) if s > 0 else np.zeros(3)
+
+    def exp(v):
+        t = np.linalg.norm(v)
+        return np.array([np.cos(t), *(v * (np.sin(t) / t if t > 0 else 1.0))])
+
+    def plain_slerp(p, q, u):
+        omega = np.arccos(np.clip(p @ q, -1, 1))
+        if omega < 1e-12:
+            return p
+        return (np.sin((1 - u) * omega) * p + np.sin(u * omega) * q) / np.sin(omega)
+
+    q = [np.array([w, x, y, z]) for x, y, z, w in quats]
+    for i in range(1, len(q)):
+        if q[i] @ q[i - 1] < 0:
+            q[i] = -q[i]
+    s = [mul(q[i], exp(-(log(mul(conj(q[i]), q[min(i + 1, len(q) - 1)])) + log(mul(conj(q[i]), q[max(i - 1, 0)]))) / 4))
+         for i in range(len(q))]
+    out = []
+    for t in at:
+        i = min(np.searchsorted(times, t, side="right") - 1, len(q) - 2)
+        u = (t - times[i]) / (times[i + 1] - times[i])
+        w = plain_slerp(plain_slerp(q[i], q[i + 1], u), plain_slerp(s[i], s[i + 1], u), 2 * u * (1 - u))
+        w /= np.linalg.norm(w)
+        out.append([w[1], w[2], w[3], w[0]])
+    return np.array(out)
+
+
+def test_squad_over_wide_turns_is_shoemakes_and_never_jumps(tmp_path):
+    """Keys 124° apart and more: squad's inner points fall more than a quarter turn apart on the
+    4-sphere, where a slerp taking the short path on its own flipped one and the curve turned
+    180° between two samples 6 µs apart (90° from Shoemake's squad)."""
+    rotations = Rotation.from_euler("xyz", [[0, 0, 0], [0, 0, 124], [100, 0, 124], [100, 120, 10], [0, 10, 0]], degrees=True)
+    times = np.arange(5.0)
+    source = write_json(tmp_path / "wide.json", {"version": 1, "tracks": [quaternion_track(times, rotations.as_quat())]})
+    out = tmp_path / "out.json"
+    code, _, err = run("resample", source, "-o", out, "--fps", "2000", "--method", "squad", "--rotation", "quaternion")
+    assert code == 0, err
+    track = json.load(open(out))["tracks"][0]
+    got, at = np.array(track["values"]), np.array(track["times"])
+    reference = shoemake_squad(times, rotations.as_quat(), at)
+    errors = [rotation_angle(a, b) for a, b in zip(got, reference)]
+    assert max(errors) < np.radians(1e-6)
+    # The curve's own speed: at most 0.5° in 1/2000 s (its fastest turn is below 1000°/s).
+    steps = [rotation_angle(a, b) for a, b in zip(got[:-1], got[1:])]
+    assert max(steps) < np.radians(0.5)
