@@ -61,6 +61,7 @@ add_library(rotkey_core STATIC
   src/core/chain_check_points.cpp
   src/core/resample.cpp
   src/core/track_stats.cpp
+  src/core/value_error.cpp
 )
 target_include_directories(rotkey_core PUBLIC include)
 target_link_libraries(rotkey_core PUBLIC glm::glm)

@@ -28,6 +28,10 @@ double uniformGridSize(double first, double last, double fps);
 // kSource: linear in the track's own representation (per-angle for Euler keys).
 enum class Method { kOwn, kStep, kSlerp, kNlerp, kBezier, kSquad, kSource };
 
+// Where refinement stops halving an interval: a tolerance that needs keys closer than this
+// is not met (ResampleReport::unmet_error_rad).
+constexpr double kMinRefineSeconds = 1e-5;
+
 struct ResampleOptions {
   Method method = Method::kOwn;
   std::optional<double> tolerance_rad;  // reduce keys within this error (and refine to reach it)
@@ -36,7 +40,8 @@ struct ResampleOptions {
   bool measure = true;
   // Output times will be stored as float32 (glTF): keys added by splitting get float32 times,
   // so that each value is the curve's at the time a player will show it. The grid must come
-  // rounded already (roundToFloat32).
+  // rounded already (roundToFloat32). Translation, scale and weights are measured with their
+  // values rounded to float32 too.
   bool float32_times = false;
 };
 
@@ -44,12 +49,19 @@ struct ResampleOptions {
 // differently at k/60 s and at its float32 neighbour; a player sees only the latter.
 void roundToFloat32(std::vector<double>& times);
 
-// What happened to one rotation track, in the terms of the --report JSON.
+// What happened to one track, in the terms of the --report JSON.
 struct ResampleReport {
   size_t keys_in = 0;
   size_t keys_out = 0;
-  double max_error_rad = 0;  // glTF playback of the output against the intended curve
+  // Rotations: glTF playback of the output against the intended curve, as an angle.
+  double max_error_rad = 0;
   double rms_error_rad = 0;
+  // Translation, scale, weights: the same as a distance in the channel's units (value_error.hpp).
+  double max_distance = 0;
+  double rms_distance = 0;
+  // With a tolerance the refinement could not meet (keys closer than kMinRefineSeconds would
+  // be needed): the error reached, measured whatever `measure` says; else 0.
+  double unmet_error_rad = 0;
   int sign_flips_fixed = 0;  // input keys whose sign disagreed with the previous key
   int segments_split = 0;    // grid segments split because the curve turned >= 179° in them
   Warnings warnings;

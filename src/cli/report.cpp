@@ -35,7 +35,11 @@ std::string reportJson(const std::vector<ChannelReport>& channels) {
     out += ", \"animation\": " + quoted(t.animation);
     out += std::string(", \"path\": \"") + pathName(t.path) + "\"";
     out += ", \"keys_in\": " + std::to_string(r.keys_in) + ", \"keys_out\": " + std::to_string(r.keys_out);
-    out += ", \"max_error_deg\": " + degrees(r.max_error_rad) + ", \"rms_error_deg\": " + degrees(r.rms_error_rad);
+    if (t.path == Path::kRotation) {
+      out += ", \"max_error_deg\": " + degrees(r.max_error_rad) + ", \"rms_error_deg\": " + degrees(r.rms_error_rad);
+    } else {
+      out += ", \"max_distance\": " + formatNumberRounded(r.max_distance) + ", \"rms_distance\": " + formatNumberRounded(r.rms_distance);
+    }
     out += ", \"sign_flips_fixed\": " + std::to_string(r.sign_flips_fixed);
     out += ", \"segments_split\": " + std::to_string(r.segments_split);
     out += ", \"warnings\": [";

@@ -15,7 +15,8 @@ struct ChannelReport {
 };
 
 // {"channels":[{"target", "node", "animation", "path", "keys_in", "keys_out", "max_error_deg",
-// "rms_error_deg", "sign_flips_fixed", "segments_split", "warnings"}]}, one channel per line.
+// "rms_error_deg" (rotations; other paths "max_distance", "rms_distance" in their own units),
+// "sign_flips_fixed", "segments_split", "warnings"}]}, one channel per line.
 std::string reportJson(const std::vector<ChannelReport>& channels);
 
 }  // namespace rotkey::cli

@@ -213,15 +213,24 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
     }
   }
 
+  const auto channel_name = [&](const Track& track) {
+    return (track.target.empty() ? "node " + std::to_string(track.node) : "\"" + track.target + "\"") + " " + pathName(track.path);
+  };
+  // A tolerance the refinement could not meet fails the run, and nothing is written.
+  for (size_t n = 0; n < tracks.size(); ++n) {
+    if (results[n].report.unmet_error_rad > 0) {
+      return reportError(input_name, {Code::kUnmet, channel_name(tracks[n]),
+                                      "the tolerance of " + formatNumberShort(options.tolerance_deg) + " deg cannot be met: the error reaches " +
+                                          formatNumberShort(results[n].report.unmet_error_rad * 180 / kPi) + " deg with keys " +
+                                          formatNumberShort(kMinRefineSeconds * 1e6) + " us apart"});
+    }
+  }
   Clip output;
   std::vector<ChannelReport> reports;
   for (size_t n = 0; n < tracks.size(); ++n) {
     const Track& track = tracks[n];
     ResampledTrack& resampled = results[n];
-    for (const std::string& warning : resampled.report.warnings) {
-      reportWarning(common, input_name, (track.target.empty() ? "node " + std::to_string(track.node) : "\"" + track.target + "\"") +
-                                            " " + pathName(track.path) + ": " + warning);
-    }
+    for (const std::string& warning : resampled.report.warnings) reportWarning(common, input_name, channel_name(track) + ": " + warning);
     if (kind == OutputKind::kGltf) {
       output.tracks.push_back(std::move(resampled.track));  // already sign-continuous quaternions
     } else {

@@ -11,6 +11,7 @@
 #include "rotkey/number_format.hpp"
 #include "rotkey/reduce.hpp"
 #include "rotkey/refine.hpp"
+#include "rotkey/value_error.hpp"
 #include "rotkey/slerp_chain.hpp"
 
 namespace rotkey {
@@ -20,8 +21,6 @@ namespace {
 constexpr double kGimbalWarningRad = kPi / 180.0;  // 1 degree
 // Sub-samples per output interval used to measure how far the curve turns inside it.
 constexpr int kArcSamples = 8;
-// Where refinement stops halving an interval.
-constexpr double kMinRefineSeconds = 1e-5;
 // Check points inside every output interval: at least this many, evenly spaced...
 constexpr int kMinChecksPerInterval = 7;
 // ...and enough that the curve turns at most this much between neighbouring ones (0.29°),
@@ -391,17 +390,36 @@ Interpolation interpolationOf(Method method, const Track& track) {
   return track.interpolation;
 }
 
-ResampledTrack resampleValues(const Track& track, const std::vector<double>& grid, Method method) {
+ResampledTrack resampleValues(const Track& track, const std::vector<double>& grid, const ResampleOptions& options) {
   ResampledTrack out;
   Track intended = track;
-  if (method == Method::kStep) intended.interpolation = Interpolation::kStep;
-  out.track = resampledShape(track, method);
+  if (options.method == Method::kStep) intended.interpolation = Interpolation::kStep;
+  out.track = resampledShape(track, options.method);
   Track& t = out.track;
   t.times = grid;
   t.values.assign(grid.size() * track.width, 0.0);
   for (size_t k = 0; k < grid.size(); ++k) sampleValues(intended, snapToKey(track.times, grid[k]), &t.values[k * track.width]);
   out.report.keys_in = track.keyCount();
   out.report.keys_out = grid.size();
+  if (options.measure) {
+    // A grid time that snaps to a key is that key (snapToKey): the intended curve's key is
+    // measured there too, not a rounding step away.
+    for (size_t k = 0, g = 0; k < intended.times.size(); ++k) {
+      while (g < grid.size() && grid[g] < intended.times[k] - keySnapSeconds(intended.times[k])) ++g;
+      if (g == grid.size() || std::fabs(grid[g] - intended.times[k]) > keySnapSeconds(intended.times[k])) continue;
+      const bool ordered = (k == 0 || intended.times[k - 1] < grid[g]) && (k + 1 == intended.times.size() || grid[g] < intended.times[k + 1]);
+      if (ordered) intended.times[k] = grid[g];
+    }
+    // glTF stores the values as float32: what a player shows is the rounded value.
+    Track played;
+    if (options.float32_times) {
+      played = t;
+      for (double& v : played.values) v = static_cast<float>(v);
+    }
+    const DistanceError error = valueDistance(options.float32_times ? played : t, intended);
+    out.report.max_distance = error.max;
+    out.report.rms_distance = error.rms;
+  }
   return out;
 }
 
@@ -471,7 +489,15 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   dense.times.push_back(grid[0]);
   dense.values.push_back(sampleGrid(curve, grid[0]));
   if (step) {
+    // With a tolerance, every input key inside the grid is a key too: a step curve changes only
+    // there, and a grid alone would hold each old value until the next grid time.
+    const std::vector<double>& key_times = curve.track().times;
+    size_t key = options.tolerance_rad ? firstKeyFrom(curve, grid[0]) : key_times.size();
     for (size_t k = 1; k < grid.size(); ++k) {
+      for (; key < key_times.size() && key_times[key] < grid[k]; ++key) {
+        const double t = options.float32_times ? static_cast<double>(static_cast<float>(key_times[key])) : key_times[key];
+        if (t > dense.times.back() && t < grid[k]) appendSample(curve, t, dense);
+      }
       appendSample(curve, grid[k], dense);
     }
   } else {
@@ -693,9 +719,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     for (size_t k = 0; k < dense.times.size(); ++k) measure(dense.times[k], dense.values[k]);
     for (size_t c = 0; c < checks.times.size(); ++c) measure(checks.times[c], checks.values[c]);
   }
-  if (options.tolerance_rad && report.max_error_rad > *options.tolerance_rad) {
-    report.warnings.push_back("the tolerance is not met: the error reaches " + formatNumberShort(report.max_error_rad * 180 / kPi) + " deg");
-  }
+  if (options.tolerance_rad && report.max_error_rad > *options.tolerance_rad) report.unmet_error_rad = report.max_error_rad;
   report.rms_error_rad = points_measured ? std::sqrt(sum_squared_error / points_measured) : 0;
   if (!options.measure) report.max_error_rad = report.rms_error_rad = 0;  // only the warning asked
   report.keys_out = result.keyCount();
@@ -719,12 +743,12 @@ Track resampledShape(const Track& track, Method method) {
 }
 
 ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid, const ResampleOptions& options) {
-  if (track.path != Path::kRotation) return resampleValues(track, grid, options.method);
+  if (track.path != Path::kRotation) return resampleValues(track, grid, options);
   return resampleRotations(track, track.rotations, grid, options);
 }
 
 ResampledTrack resampleTrack(Track&& track, const std::vector<double>& grid, const ResampleOptions& options, std::optional<SignReport> continuous_signs) {
-  if (track.path != Path::kRotation) return resampleValues(track, grid, options.method);
+  if (track.path != Path::kRotation) return resampleValues(track, grid, options);
   std::vector<Quat> keys = std::move(track.rotations);
   track.rotations.clear();
   return resampleRotations(track, std::move(keys), grid, options, std::move(continuous_signs));

@@ -9,7 +9,7 @@ import pytest
 from scipy.spatial.transform import Rotation, Slerp
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from gltf_oracle import Asset, rotation_angle, sample  # noqa: E402
+from gltf_oracle import Asset, rotation_angle, rotation_angles, sample, sample_many  # noqa: E402
 from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, run, validate, write_json  # noqa: E402
 
 DATA = os.path.join(SOURCE_DIR, "tests", "data", "gltf")
@@ -252,10 +252,13 @@ def test_resampled_glTF_keeps_its_asset_and_the_report_names_channels(tmp_path):
     assert_no_new_errors(validate(out)[str(out)])
     after = Asset(str(out))
     assert len(report) == len(after.channels()) == len(Asset(source).channels())
-    first = report[0]
-    assert set(first) == {"target", "node", "animation", "path", "keys_in", "keys_out", "max_error_deg", "rms_error_deg", "sign_flips_fixed", "segments_split", "warnings"}
-    assert first["animation"] == "Survey"
-    assert all(c["max_error_deg"] <= 0.1 for c in report)
+    common = {"target", "node", "animation", "path", "keys_in", "keys_out", "sign_flips_fixed", "segments_split", "warnings"}
+    for c in report:
+        errors = {"max_error_deg", "rms_error_deg"} if c["path"] == "rotation" else {"max_distance", "rms_distance"}
+        assert set(c) == common | errors
+    assert report[0]["animation"] == "Survey"
+    assert {c["path"] for c in report} == {"rotation", "translation"}
+    assert all(c["max_error_deg"] <= 0.1 for c in report if c["path"] == "rotation")
 
 
 def test_pipeline_json_to_glb(tmp_path):
@@ -338,26 +341,89 @@ def test_a_fast_turn_late_in_a_clip_meets_the_tolerance(tmp_path):
     assert np.degrees(worst) <= 0.1 + 1e-4  # float32 storage of the keys
 
 
-def test_a_report_changes_nothing_written_and_an_unmet_tolerance_is_warned_about_without_one(tmp_path):
-    # Without --report the reduction skips what only the report needs; the keys are the same,
-    # and so is the warning where the tolerance cannot be met: a turn in two axes within 15 µs,
-    # shorter than the refinement splits.
+def test_a_report_changes_nothing_written_and_an_unmet_tolerance_fails_with_or_without_one(tmp_path):
+    # Without --report the reduction skips what only the report needs; the keys are the same.
+    # Where the tolerance cannot be met (a turn in two axes within 15 µs, shorter than the
+    # refinement splits) the run fails with exit 3 either way, saying what was reached, and
+    # writes neither the output nor the report.
     fox = os.path.join(DATA, "bevy/Fox.glb")
-    euler = {"target": "J", "rotation": "euler", "order": "XYZ", "unit": "deg", "interpolation": "linear",
-             "times": [0, 1, 1 + 1.5e-5, 2], "values": [[0, 0, 0], [10, 5, 0], [170, 60, 0], [175, 62, 0]]}
-    clip = write_json(tmp_path / "turn.json", {"version": 1, "tracks": [euler]})
-    for source, options in ((fox, ["--fps", "30", "--tolerance", "0.1"]), (fox, ["--fps", "24", "--method", "bezier", "--tolerance", "0.5"]),
-                            (clip, ["--fps", "30", "--tolerance", "0.1"])):
+    for options in (["--fps", "30", "--tolerance", "0.1"], ["--fps", "24", "--method", "bezier", "--tolerance", "0.5"]):
         plain, reported = tmp_path / "plain.glb", tmp_path / "reported.glb"
-        code, _, err = run("resample", source, "-o", plain, *options)
+        code, _, err = run("resample", fox, "-o", plain, *options)
         assert code == 0, err
-        code, _, err_reported = run("resample", source, "-o", reported, *options, "--report", tmp_path / "report.json")
+        code, _, err_reported = run("resample", fox, "-o", reported, *options, "--report", tmp_path / "report.json")
         assert code == 0, err_reported
         assert plain.read_bytes() == reported.read_bytes()
         assert err == err_reported
         assert_no_new_errors(validate(plain)[str(plain)])
-    assert "the tolerance is not met" in err
-    assert json.load(open(tmp_path / "report.json"))["channels"][0]["max_error_deg"] > 0.1
+    euler = {"target": "J", "rotation": "euler", "order": "XYZ", "unit": "deg", "interpolation": "linear",
+             "times": [0, 1, 1 + 1.5e-5, 2], "values": [[0, 0, 0], [10, 5, 0], [170, 60, 0], [175, 62, 0]]}
+    clip = write_json(tmp_path / "turn.json", {"version": 1, "tracks": [euler]})
+    messages = []
+    for extra in ([], ["--report", tmp_path / "unmet.json"]):
+        out = tmp_path / "unmet.glb"
+        code, stdout, err = run("resample", clip, "-o", out, "--fps", "30", "--tolerance", "0.1", *extra)
+        assert code == 3, err
+        assert not out.exists() and not (tmp_path / "unmet.json").exists()
+        messages.append(err)
+    assert messages[0] == messages[1]
+    assert messages[0].startswith("rotkey: error: " + str(clip) + ': "J" rotation: the tolerance of 0.1 deg cannot be met: the error reaches ')
+    assert messages[0].rstrip().endswith("deg with keys 10 us apart")
+    assert float(messages[0].split("reaches ")[1].split(" deg")[0]) > 1
+
+
+def test_step_channels_get_a_key_at_each_transition_and_meet_the_tolerance(tmp_path):
+    # A step rotation resampled onto a grid alone held each value until the next grid time,
+    # 45° off for up to a frame. With a tolerance every transition is a key.
+    source = os.path.join(DATA, "ozz-animation", "interpolation_test.gltf")
+    out = tmp_path / "out.glb"
+    code, stdout, err = run("resample", source, "-o", out, "--fps", "60", "--tolerance", "0.05", "--report", "-")
+    assert code == 0, err
+    report = {c["animation"]: c for c in json.loads(stdout)["channels"]}
+    assert all(c["max_error_deg"] <= 0.05 for c in report.values() if c["path"] == "rotation")
+    before = [c for c in Asset(source).channels() if c["name"] == "Step Rotation"][0]
+    after = [c for c in Asset(str(out)).channels() if c["name"] == "Step Rotation"][0]
+    assert after["interpolation"] == "STEP"
+    assert set(before["times"]) <= set(after["times"])
+    ts = np.concatenate([np.linspace(before["times"][0] - 0.5, before["times"][-1] + 0.5, 4001), before["times"], after["times"]])
+    worst = np.degrees(rotation_angles(sample_many(after, ts), sample_many(before, ts)).max())
+    assert worst <= 0.05 + 1e-4  # float32 storage of the keys
+
+
+@pytest.mark.parametrize("source, fps", [("bevy/Fox.glb", "10"), ("ozz-animation/interpolation_test.gltf", "60"),
+                                         ("assimp/AnimatedMorphCube/glTF/AnimatedMorphCube.gltf", "7")])
+def test_translation_scale_and_weights_report_the_distance_a_player_sees(tmp_path, source, fps):
+    # Each channel's max_distance against an independent player: never below what it plays, and
+    # for linear and step pieces (whose differences peak at times of one of the two key lists,
+    # all sampled here) the same; a cubic piece's bound may be above.
+    source = os.path.join(DATA, source)
+    out = tmp_path / "out.glb"
+    code, stdout, err = run("resample", source, "-o", out, "--fps", fps, "--report", "-")
+    assert code == 0, err
+    report = [c for c in json.loads(stdout)["channels"] if c["path"] != "rotation"]
+    assert report
+    before, after = Asset(source).channels(), Asset(str(out)).channels()
+    checked = 0
+    for c in report:
+        assert "max_error_deg" not in c
+        a = [x for x in after if x["name"] == c["animation"] and x["node"] == c["node"] and x["path"] == c["path"]][0]
+        b = [x for x in before if x["name"] == c["animation"] and x["node"] == c["node"] and x["path"] == c["path"]][0]
+        keys = np.union1d(a["times"], b["times"])
+        ts = np.concatenate([keys, (keys[1:] + keys[:-1]) / 2, np.linspace(keys[0], keys[-1], 20001)])
+        distance = np.linalg.norm(sample_many(a, ts).reshape(len(ts), -1) - sample_many(b, ts).reshape(len(ts), -1), axis=1)
+        truth = distance.max()
+        assert c["max_distance"] >= truth * (1 - 1e-9) - 1e-12, c
+        if "CUBICSPLINE" in (a["interpolation"], b["interpolation"]):
+            assert c["max_distance"] <= truth * 1.8 + 1e-6, c  # each component's extremum, at most √3 apart
+        else:
+            assert c["max_distance"] <= truth * (1 + 1e-6) + 1e-9, c
+        assert 0 <= c["rms_distance"] <= c["max_distance"]
+        checked += 1
+    assert checked == len(report)
+    if "Fox" in source:
+        assert max(c["max_distance"] for c in report) > 0.001  # 24 fps to 10 moves the root
+    if "interpolation_test" in source:
+        assert {c["animation"]: c["max_distance"] for c in report}["Step Translation"] == pytest.approx(4, abs=1e-6)
 
 
 def shoemake_squad(times, quats, at):

@@ -311,7 +311,7 @@ TEST(Resample, AGridTimeOnAKeySamplesTheFirstKeyWithinItsSnap) {
   }
 }
 
-TEST(Resample, NotMeasuredAToleranceKeepsTheSameKeysAndStillWarnsWhereItIsNotMet) {
+TEST(Resample, NotMeasuredAToleranceKeepsTheSameKeysAndStillSaysWhereItIsNotMet) {
   // A hold (chords the path-length bound passes, which an unmeasured reduction does not look
   // at), then motion, then a turn in two axes within 15 µs, which intervals of 10 µs cannot
   // follow under 0.1°.
@@ -338,9 +338,11 @@ TEST(Resample, NotMeasuredAToleranceKeepsTheSameKeysAndStillWarnsWhereItIsNotMet
   EXPECT_GT(a.report.rms_error_rad, 0.0);
   EXPECT_EQ(b.report.max_error_rad, 0.0);
   EXPECT_EQ(b.report.rms_error_rad, 0.0);
-  ASSERT_EQ(a.report.warnings.size(), 1u);
+  // Unmet, the tolerance fails the run (exit 3): the error reached is known measured or not.
+  EXPECT_EQ(a.report.unmet_error_rad, a.report.max_error_rad);
+  EXPECT_EQ(b.report.unmet_error_rad, a.report.unmet_error_rad);
+  EXPECT_TRUE(a.report.warnings.empty());
   EXPECT_EQ(b.report.warnings, a.report.warnings);
-  EXPECT_NE(a.report.warnings[0].find("the tolerance is not met"), std::string::npos);
 }
 
 TEST(Reduce, DecidesEveryChordAsItsPointByPointErrorDoes) {
