@@ -52,6 +52,7 @@ add_library(rotkey_core STATIC
   src/core/interpolate.cpp
   src/core/slerp_chain.cpp
   src/core/slerp_weight.cpp
+  src/core/check_spacing.cpp
   src/core/chord.cpp
   src/core/track.cpp
   src/core/playback.cpp

@@ -31,6 +31,10 @@ enum class Method { kOwn, kStep, kSlerp, kNlerp, kBezier, kSquad, kSource };
 // Where refinement stops halving an interval: a tolerance that needs keys closer than this
 // is not met (ResampleReport::unmet_error_rad).
 constexpr double kMinRefineSeconds = 1e-5;
+// Measuring a curve that is not a chain of great-circle arcs without a tolerance, check points
+// are placed close enough that the error between them can exceed theirs by at most this much,
+// and the reported largest error includes it: a bound, at most this far above the truth.
+constexpr double kMeasureSlackRad = 2e-5;
 
 struct ResampleOptions {
   Method method = Method::kOwn;
@@ -53,7 +57,9 @@ void roundToFloat32(std::vector<double>& times);
 struct ResampleReport {
   size_t keys_in = 0;
   size_t keys_out = 0;
-  // Rotations: glTF playback of the output against the intended curve, as an angle.
+  // Rotations: glTF playback of the output against the intended curve, as an angle: the
+  // largest never below the truth (at most kMeasureSlackRad above it measuring only, and with
+  // a tolerance within it when met), the RMS over the check points.
   double max_error_rad = 0;
   double rms_error_rad = 0;
   // Translation, scale, weights: the same as a distance in the channel's units (value_error.hpp).

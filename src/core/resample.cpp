@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "rotkey/chain_check_points.hpp"
+#include "rotkey/check_spacing.hpp"
 #include "rotkey/chord.hpp"
 #include "rotkey/key_snap.hpp"
 #include "rotkey/number_format.hpp"
@@ -24,12 +25,13 @@ constexpr int kArcSamples = 8;
 // Check points inside every output interval: at least this many, evenly spaced...
 constexpr int kMinChecksPerInterval = 7;
 // ...and enough that the curve turns at most this much between neighbouring ones (0.29°),
-// plus every input key inside the interval (where slerp and step curves have their corners).
-// Between check points the error of two smooth motions this close together can only exceed
-// its value at the points by a second-order amount, which the margin below absorbs.
+// plus every input key inside the interval (where slerp and step curves have their corners),
+// and more where the curve's acceleration says the error between them could exceed theirs by
+// more than the slack (curveCheckPoints).
 constexpr double kMaxCheckSpacingRad = 0.005;
 constexpr int kMaxChecksPerInterval = 512;
-// Refinement and reduction aim this far inside the tolerance.
+// Refinement and reduction aim this far inside the tolerance; what is left bounds the curve
+// between check points.
 constexpr double kToleranceMargin = 0.97;
 
 // Slerp between keys is a chain of great-circle arcs: its length, and the largest error of a
@@ -96,6 +98,15 @@ std::pair<std::vector<double>::const_iterator, std::vector<double>::const_iterat
   const std::vector<double>& keys = curve.track().times;
   const auto [begin, end] = keyIndicesInside(keys, t0, curve.locate(t0), t1, curve.locate(t1));
   return {keys.begin() + static_cast<std::ptrdiff_t>(begin), keys.begin() + static_cast<std::ptrdiff_t>(end)};
+}
+
+// Whether an input key lies after t0 within its snap, and before t1 within its: such keys are
+// corners of the curve with no check point of their own.
+std::pair<bool, bool> keysSnapInside(const RotationCurve& curve, double t0, double t1) {
+  const std::vector<double>& keys = curve.track().times;
+  const auto after_t0 = std::upper_bound(keys.begin(), keys.end(), t0);
+  const auto from_t1 = std::lower_bound(after_t0, keys.end(), t1);
+  return {after_t0 != from_t1 && *after_t0 <= t0 + keySnapSeconds(t0), after_t0 != from_t1 && *(from_t1 - 1) >= t1 - keySnapSeconds(t1)};
 }
 
 // The curve at t0 + (t1 − t0)·j/kArcSamples for j = 1 .. kArcSamples, into `samples`, and the
@@ -171,15 +182,21 @@ bool turnsTooFar(const RotationCurve& curve, double t0, double t1) {
 }
 
 // The check points strictly inside (t0, t1) of a curve that is not a slerp chain, sorted, with
-// the curve's values there, appended to `times` and `values`; q0 is the curve at t0. A chain of
-// arcs (linear matrix keys, steps) is checked at its corners and the middle of every piece (two
-// constant-speed great-circle motions part by an amount that is, to second order, linear in
-// time on each piece, so the largest error is at a piece end). Other curves are checked at
-// kMinChecksPerInterval points or more (no more than kMaxCheckSpacingRad of turn apart) plus
-// every input key. Step curves are not checked at their own keys: there they jump, and a grid
-// time one rounding step away is no error. Out of line: inlined into checkPoints, it made GCC
-// split the slerp chains' path of checkPoints in two (3% more instructions with a tolerance).
-[[gnu::noinline]] void curveCheckPoints(const RotationCurve& curve, double t0, const Quat& q0, double t1, std::vector<double>& times, std::vector<Quat>& values) {
+// the curve's values there, appended to `times` and `values`; q0 and q1 are the curve at t0 and
+// t1. Returns how much farther than at its points and ends a chord can be from the curve
+// between them (an R⁴ distance, CheckSpacing). A chain of arcs (linear matrix keys, steps) is
+// checked at its corners and the middle of every piece (two constant-speed great-circle
+// motions part by an amount that is, to second order, linear in time on each piece, so the
+// largest error is at a piece end): 0. Other curves are checked at kMinChecksPerInterval
+// points or more (no more than kMaxCheckSpacingRad of turn apart), every input key, and the
+// middle of every piece between keys that has no other point; where that leaves more than
+// `slack` between them, at as many more evenly spaced points as bring it below (up to
+// kMaxChecksPerInterval). Step curves are not checked at their own keys: there they jump, and
+// a grid time one rounding step away is no error. Out of line: inlined into checkPoints, it
+// made GCC split the slerp chains' path of checkPoints in two (3% more instructions with a
+// tolerance).
+[[gnu::noinline]] double curveCheckPoints(const RotationCurve& curve, double t0, const Quat& q0, double t1, const Quat& q1, double slack,
+                                          std::vector<double>& times, std::vector<Quat>& values) {
   const auto [first, last] = keysInside(curve, t0, t1);
   const auto add = [&](double t, const Quat& q) {
     times.push_back(t);
@@ -195,39 +212,84 @@ bool turnsTooFar(const RotationCurve& curve, double t0, double t1) {
     }
     const double middle = 0.5 * (previous + t1);
     add(middle, curve.at(middle));
-    return;
+    return 0;
   }
   Quat samples[kArcSamples];
   const double arc = sampledArcLength(curve, t0, q0, t1, samples);
+  const size_t begin = times.size();
+  // Which points are input keys, where the curve may turn a corner (Euler lerp does).
+  thread_local std::vector<unsigned char> bends;
+  bends.clear();
+  const std::pair<bool, bool> snaps_inside = keysSnapInside(curve, t0, t1);
+  // Evenly spaced points merged with the input keys inside, and the middle of a piece between
+  // keys that holds none: the curve is smooth between keys, and the second differences that
+  // estimate its acceleration then see every piece from inside. At kArcSamples − 1 points, the
+  // even ones are the arc's samples (the same times, by the same expression): most intervals
+  // of smooth motion, and half the curve's evaluations.
+  const auto place = [&](int count) {
+    auto key = first;
+    double piece_start = t0;
+    bool piece_has_point = false;
+    const auto add_middle = [&](double end) {
+      const double middle = 0.5 * (piece_start + end);
+      add(middle, curve.at(middle));
+      bends.push_back(0);
+    };
+    const auto add_key = [&](double k) {
+      if (!piece_has_point) add_middle(k);
+      add(k, curve.at(k));
+      bends.push_back(1);
+      piece_start = k;
+      piece_has_point = false;
+    };
+    for (int j = 1; j <= count; ++j) {
+      const double t = t0 + (t1 - t0) * j / (count + 1);
+      for (; key != last && *key < t; ++key) add_key(*key);
+      add(t, count + 1 == kArcSamples ? samples[j - 1] : curve.at(t));
+      bends.push_back(0);
+      piece_has_point = true;
+    }
+    for (; key != last; ++key) add_key(*key);
+    if (!piece_has_point) add_middle(t1);
+    // A key that snaps to an end is a corner between it and its neighbour.
+    if (snaps_inside.first) bends.front() = 1;
+    if (snaps_inside.second) bends.back() = 1;
+  };
+  const auto spacing = [&](double known_acceleration) {
+    return checkSpacing(t0, q0, times.data() + begin, values.data() + begin, bends.data(), times.size() - begin, t1, q1, known_acceleration);
+  };
   const int count = std::min(kMaxChecksPerInterval, std::max(kMinChecksPerInterval, static_cast<int>(std::ceil(arc / kMaxCheckSpacingRad))));
-  // Evenly spaced points merged with the input keys inside. At kArcSamples − 1 points, the even
-  // ones are the arc's samples (the same times, by the same expression): most intervals of
-  // smooth motion, and half the curve's evaluations.
-  auto key = first;
-  for (int j = 1; j <= count; ++j) {
-    const double t = t0 + (t1 - t0) * j / (count + 1);
-    for (; key != last && *key < t; ++key) add(*key, curve.at(*key));
-    add(t, count + 1 == kArcSamples ? samples[j - 1] : curve.at(t));
-  }
-  for (; key != last; ++key) add(*key, curve.at(*key));
+  place(count);
+  const CheckSpacing first_try = spacing(0);
+  if (first_try.excess <= slack || count == kMaxChecksPerInterval) return first_try.excess;
+  // The excess goes with the square of the spacing; a tenth more points for the keys' uneven
+  // places among them.
+  const double denser = std::ceil((count + 1) * 1.1 * std::sqrt(first_try.excess / slack));
+  times.resize(begin);
+  values.resize(begin);
+  bends.clear();
+  place(static_cast<int>(std::min<double>(kMaxChecksPerInterval, denser)));
+  return spacing(first_try.acceleration).excess;
 }
 
 // The check points strictly inside (t0, t1) with the curve's values there, appended to `times`
 // and `values` (curveCheckPoints, or ChainPoints for slerp chains); p0, q0 and p1, q1 are the
 // positions (locate()) and values of the curve at t0 and t1. Returns an upper bound of the
-// angle the curve turns within (t0, t1) where the points give one for free, or +inf.
+// angle the curve turns within (t0, t1) where the points give one for free, or +inf; *excess
+// is curveCheckPoints' (0 for slerp chains), the points placed to keep it within `slack`.
 //
 // On a slerp chain the corners are the keys strictly inside. Keys that snap to t0 but come
 // after it (or to t1, before it) are corners too, without points of their own, like every key
 // that snaps: the pieces start at the last of them (end at the first), and the slivers beyond,
 // shorter than the snap, add to the turn only.
 double checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, const Quat& q0, double t1, SegmentPosition p1, const Quat& q1,
-                   double unchecked_arc_squared, std::vector<double>& times, std::vector<Quat>& values) {
+                   double unchecked_arc_squared, double slack, double* excess, std::vector<double>& times, std::vector<Quat>& values) {
   const std::vector<double>& key_times = curve.track().times;
   if (!isSlerpChain(curve) || key_times.empty()) {
-    curveCheckPoints(curve, t0, q0, t1, times, values);
+    *excess = curveCheckPoints(curve, t0, q0, t1, q1, slack, times, values);
     return std::numeric_limits<double>::infinity();
   }
+  *excess = 0;
   const std::vector<Quat>& keys = curve.keys();
   const size_t after_t0 = key_times[p0.segment] > t0 ? p0.segment : p0.segment + 1;  // the first key after t0
   const size_t from_t1 = key_times[p1.segment] >= t1 ? p1.segment : p1.segment + 1;  // the first key at t1 or later
@@ -466,6 +528,12 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   // tolerance, their ends bound them.
   const double unchecked_arc = options.tolerance_rad ? longestArcWithoutMiddleCheck(*options.tolerance_rad) : -1;
   const double unchecked_arc_squared = unchecked_arc < 0 ? -1 : unchecked_arc * unchecked_arc;
+  // How much farther than at its check points a chord may stray between them (curveCheckPoints,
+  // an R⁴ distance): with a tolerance, what its margin leaves; measuring only, kMeasureSlackRad.
+  const double slack = options.tolerance_rad ? std::sqrt(chordSquaredFromAngle(*options.tolerance_rad)) -
+                                                   std::sqrt(chordSquaredFromAngle(*options.tolerance_rad * kToleranceMargin))
+                                             : std::sqrt(chordSquaredFromAngle(kMeasureSlackRad));
+  double excess = 0;  // the largest of the accepted and measured intervals'
   // The check points of the intervals the tolerance refinement accepted, in order: these
   // intervals are output segments, and the measurement below needs the same points again.
   struct Accepted {
@@ -518,14 +586,16 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
       end_time = t1;
       end_value = curve.atSegment(p1.segment, p1.u);
       const size_t begin = accepted.times.size();
-      const double turn = checkPoints(curve, t0, p0, start, t1, p1, end_value, unchecked_arc_squared, accepted.times, accepted.values);
+      double interval_excess;
+      const double turn = checkPoints(curve, t0, p0, start, t1, p1, end_value, unchecked_arc_squared, slack, &interval_excess, accepted.times, accepted.values);
       *wide = turn >= kMaxSlerpSegmentRad && segmentTurnBounds(curve, p0, p1) >= kMaxSlerpSegmentRad && too_wide(t0, t1);
-      if (!*wide) {
+      if (!*wide && interval_excess <= slack) {
         const Chord chord(start, end_value, t0, t1);
         size_t c = begin;
         while (c < accepted.times.size() && chordSquared(chord.at(accepted.times[c]), accepted.values[c]) <= limit) ++c;
         if (c == accepted.times.size()) {
           accepted.intervals.push_back({t0, t1, begin});
+          excess = std::max(excess, interval_excess);
           return false;
         }
       }
@@ -663,7 +733,10 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     }
     const double t0 = dense.times[k], t1 = dense.times[k + 1];
     const SegmentPosition p0 = curve.locate(t0), p1 = curve.locate(t1);
-    checkPoints(curve, t0, p0, curve.atSegment(p0.segment, p0.u), t1, p1, curve.atSegment(p1.segment, p1.u), unchecked_arc_squared, checks.times, checks.values);
+    double interval_excess;
+    checkPoints(curve, t0, p0, curve.atSegment(p0.segment, p0.u), t1, p1, curve.atSegment(p1.segment, p1.u), unchecked_arc_squared, slack,
+                &interval_excess, checks.times, checks.values);
+    excess = std::max(excess, interval_excess);
   }
 
   double sum_squared_error = 0;
@@ -718,6 +791,11 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   if (measuring && !measured) {
     for (size_t k = 0; k < dense.times.size(); ++k) measure(dense.times[k], dense.values[k]);
     for (size_t c = 0; c < checks.times.size(); ++c) measure(checks.times[c], checks.values[c]);
+  }
+  // Between check points a chord strays from the curve by at most `excess` more than at them.
+  if (excess > 0) {
+    const double chord = std::sqrt(chordSquaredFromAngle(report.max_error_rad)) + excess;
+    report.max_error_rad = angleFromChordSquared(chord * chord);
   }
   if (options.tolerance_rad && report.max_error_rad > *options.tolerance_rad) report.unmet_error_rad = report.max_error_rad;
   report.rms_error_rad = points_measured ? std::sqrt(sum_squared_error / points_measured) : 0;

@@ -484,3 +484,47 @@ def test_squad_over_wide_turns_is_shoemakes_and_never_jumps(tmp_path):
     # The curve's own speed: at most 0.5° in 1/2000 s (its fastest turn is below 1000°/s).
     steps = [rotation_angle(a, b) for a, b in zip(got[:-1], got[1:])]
     assert max(steps) < np.radians(0.5)
+
+
+@pytest.mark.parametrize("method", ["bezier", "squad", "euler lerp"])
+@pytest.mark.parametrize("tolerance", [None, 0.1])
+def test_a_smooth_curve_never_strays_further_than_reported_between_check_points(tmp_path, method, tolerance):
+    """CMU 01_01's toes and forearms jitter at 120 fps: between two check points 2 ms apart
+    Bézier and squad left the chord by 5% more than at them, 0.1017° played where the report
+    said 0.0970° and the tolerance was 0.1°. The report is a bound and the tolerance holds. Euler
+    lerp turns a corner at every key (its first key is the rest pose, 150° from the second)."""
+    source = tmp_path / "walk.json"
+    rotation = ["--rotation", "quaternion"] if method != "euler lerp" else []
+    code, _, err = run("convert", os.path.join(SOURCE_DIR, "tests", "data", "bvh", "assimp", "01_01.bvh"), "-o", source, *rotation)
+    assert code == 0, err
+    clip = json.load(open(source))
+    if method == "euler lerp":
+        for track in clip["tracks"]:
+            track["interpolation"] = "linear" if "rotation" in track else track["interpolation"]
+        write_json(source, clip)
+    options = ["--fps", "30"] + (["--method", method] if method != "euler lerp" else []) + (["--tolerance", str(tolerance)] if tolerance else [])
+    out, report_path = tmp_path / "out.glb", tmp_path / "report.json"
+    code, _, err = run("resample", source, "-o", out, "--report", report_path, *options)
+    assert code == 0, err
+    asset, report = Asset(str(out)), json.load(open(report_path))["channels"]
+    names = [n.get("name") for n in asset.doc["nodes"]]
+    tracks = {t["target"]: t for t in clip["tracks"] if "rotation" in t}
+    # The joints that strayed; squad's referee is a loop, so it looks where they strayed most.
+    window = (0, 1e9) if method != "squad" else (17.5, 19.5)
+    for joint in ["RightToeBase", "LeftToeBase", "LeftForeArm"]:
+        times, values = np.array(tracks[joint]["times"]), np.array(tracks[joint]["values"])
+        at = np.linspace(max(times[0], window[0]), min(times[-1], window[1]), 8000 if method == "squad" else 100000)
+        if method == "bezier":
+            reference = NaiveBezier(times, values)(at)
+        elif method == "squad":
+            reference = shoemake_squad(times, values, at)
+        else:
+            k = np.minimum(np.searchsorted(times, at, side="right") - 1, len(times) - 2)
+            u = ((at - times[k]) / (times[k + 1] - times[k]))[:, None]
+            reference = Rotation.from_euler(tracks[joint]["order"], values[k] * (1 - u) + values[k + 1] * u).as_quat()
+        played = [c for c in asset.channels() if c["node"] == names.index(joint) and c["path"] == "rotation"][0]
+        worst = np.degrees(rotation_angles(sample_many(played, at), reference).max())
+        reported = [c for c in report if c["target"] == joint and c["path"] == "rotation"][0]["max_error_deg"]
+        assert worst <= reported + 1e-7, joint
+        if tolerance:
+            assert reported <= tolerance

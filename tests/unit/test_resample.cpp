@@ -270,7 +270,8 @@ TEST(Resample, TheMeasuredErrorOfASmoothCurveIsItsLargestBetweenGridKeys) {
   // Bézier through slerp keys at 30 Hz, sampled at 24 fps (between keys): slow motion, whose
   // grid intervals turn under 2° and get seven evenly spaced check points (the arc length's own
   // samples), and fast motion, which gets more. The report's largest error, at the check
-  // points, is the largest error of slerp between the grid keys played at 60x the grid rate.
+  // points plus what can lie between them, bounds the largest error of slerp between the grid
+  // keys played at 1000x the grid rate, and is at most kMeasureSlackRad above it.
   for (const double speed : {0.05, 0.2, 3.0}) {
     std::vector<double> times;
     std::vector<Quat> keys;
@@ -286,10 +287,10 @@ TEST(Resample, TheMeasuredErrorOfASmoothCurveIsItsLargestBetweenGridKeys) {
     intended.interpolation = Interpolation::kBezier;
     const RotationCurve played(r.track), original(intended);
     double worst = 0;
-    for (int j = 0; j <= 48 * 60; ++j) worst = std::max(worst, angularDistance(played.at(j / 1440.0), original.at(j / 1440.0)));
+    for (int j = 0; j <= 48 * 1000; ++j) worst = std::max(worst, angularDistance(played.at(j / 24000.0), original.at(j / 24000.0)));
     ASSERT_GT(worst, 0.0) << speed;
-    EXPECT_LE(r.report.max_error_rad, worst * (1 + 1e-9)) << speed;
-    EXPECT_GE(r.report.max_error_rad, worst * 0.98) << speed;
+    EXPECT_GE(r.report.max_error_rad, worst) << speed;
+    EXPECT_LE(r.report.max_error_rad, worst + kMeasureSlackRad * (1 + 1e-6)) << speed;
   }
 }
 
