@@ -107,6 +107,7 @@ add_executable(rotkey
   src/cli/text.cpp
   src/cli/inspect.cpp
   src/cli/sample.cpp
+  src/cli/suggest.cpp
   src/cli/diff.cpp
   src/cli/plot.cpp
   src/cli/batch.cpp

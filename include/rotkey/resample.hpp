@@ -70,7 +70,8 @@ struct ResampleReport {
   double unmet_error_rad = 0;
   int sign_flips_fixed = 0;  // input keys whose sign disagreed with the previous key
   int segments_split = 0;    // grid segments split because the curve turned >= 179° in them
-  Warnings warnings;
+  Warnings warnings;  // what changes what the user gets
+  Warnings notes;     // what does not (input Euler keys near gimbal lock, converted exactly)
 };
 
 struct ResampledTrack {

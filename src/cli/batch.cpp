@@ -28,6 +28,8 @@ void takeManyInputs(CLI::App* sub, std::vector<std::string>& inputs) {
   sub->remove_option(sub->get_option("input"));
   sub->add_option("inputs", inputs, "Input files")->required();
   sub->get_option("-o")->description("Output folder (created if missing); each input writes <stem>.<ext> there");
+  sub->get_option("--to")->description("Format of every output: json, gltf, glb (default: each input's own, glb for BVH)");
+  sub->get_option("--from")->description("Input format of every input: json, gltf, glb, bvh (default: each one's extension)");
 }
 
 // The arguments after the batch subcommand's name, less the inputs, -o, --report (each worker
@@ -137,6 +139,11 @@ int runBatch(const BatchOptions& options, const CommonOptions& common, const CLI
   const std::string report = convert ? std::string() : options.resample.report;
   const bool embed = convert ? options.convert.embed : options.resample.embed;
 
+  if (!to.empty()) {
+    const std::optional<io::Format> format = io::formatFromName(to);
+    if (!format) return reportError("", {Code::kUsage, "", "--to " + to + ": unknown format (use json, gltf or glb)"});
+    if (*format == io::Format::kBvh) return reportError("", {Code::kUsage, "", "rotkey reads BVH but does not write it (use json, gltf or glb)"});
+  }
   std::vector<Job> jobs;
   std::map<std::string, std::string> claimed;
   for (const std::string& input : options.inputs) {

@@ -1,12 +1,15 @@
 #include "common.hpp"
 
+#include <cctype>
 #include <cerrno>
+#include <cstring>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
 
 #include "rotkey/io/bvh.hpp"
 #include "rotkey/io/json.hpp"
+#include "rotkey/number_format.hpp"
 
 namespace rotkey::cli {
 
@@ -28,6 +31,12 @@ void reportWarning(const CommonOptions& common, const std::string& file, const s
 
 void reportNote(const CommonOptions& common, const std::string& what) {
   if (common.verbose && !common.quiet) std::cerr << "rotkey: note: " << what << '\n';
+}
+
+void warnAboutGimbalLock(const CommonOptions& common, const std::string& file, const std::string& track_name, const ExpressedTrack& expressed) {
+  constexpr double kGimbalWarningRad = kPi / 180.0;
+  if (expressed.min_gimbal_distance_rad >= kGimbalWarningRad) return;
+  reportWarning(common, file, track_name + ": a key is " + formatNumberShort(expressed.min_gimbal_distance_rad * 180 / kPi) + " deg from gimbal lock in this Euler order");
 }
 
 void reportVerbose(const CommonOptions& common, const std::string& what) {
@@ -61,8 +70,15 @@ Result<LoadedInput> loadInput(const std::string& path, const LoadOptions& option
     if (!max_buffer_bytes.ok()) return max_buffer_bytes.status();
     Result<io::SharedBytes> bytes = io::readInputShared(path);
     if (!bytes.ok()) return bytes.status();
-    io::GltfReadOptions read{path, format.value() == io::Format::kGlb, options.allow_outside_paths, options.defer_gltf_values,
-                             max_buffer_bytes.value()};
+    // The bytes say which of the two it is, whatever the name: a GLB begins with "glTF", glTF
+    // JSON with '{' (after white space); anything else is taken as the name says.
+    const io::SharedBytes& data = bytes.value();
+    size_t first = 0;
+    while (first < data.size() && std::isspace(data.data()[first])) ++first;
+    const bool glb = (data.size() >= 4 && std::memcmp(data.data(), "glTF", 4) == 0) ||
+                     (format.value() == io::Format::kGlb && (first == data.size() || data.data()[first] != '{'));
+    input.format = glb ? io::Format::kGlb : io::Format::kGltf;
+    io::GltfReadOptions read{path, glb, options.allow_outside_paths, options.defer_gltf_values, max_buffer_bytes.value()};
     Result<io::GltfInput> gltf = io::readGltf(std::move(bytes).value(), read);
     if (!gltf.ok()) return gltf.status();
     input.clip = std::move(gltf.value().clip);
@@ -75,6 +91,9 @@ Result<LoadedInput> loadInput(const std::string& path, const LoadOptions& option
   if (!bytes.ok()) return bytes.status();
   switch (format.value()) {
     case io::Format::kJson: {
+      if (bytes.value().compare(0, 4, "glTF") == 0) {
+        return Status{Code::kInvalidInput, "", "this is a GLB, not keyframe JSON: name it .glb or pass --from glb"};
+      }
       Result<Clip> clip = io::readKeyframesJson(bytes.value(), &input.warnings);
       if (!clip.ok()) return clip.status();
       input.clip = std::move(clip).value();
@@ -91,6 +110,17 @@ Result<LoadedInput> loadInput(const std::string& path, const LoadOptions& option
     }
   }
   return Status{Code::kInvalidInput, "", "unknown format"};
+}
+
+void warnAboutPassThrough(const CommonOptions& common, const std::string& file, const LoadedInput& input) {
+  if (input.asset == nullptr) return;
+  const std::vector<io::PassThroughChannel> channels = io::passThroughChannels(*input.asset);
+  if (channels.empty()) return;
+  const io::PassThroughChannel& first = channels.front();
+  reportWarning(common, file,
+                "JSON output leaves out " + std::to_string(channels.size()) + (channels.size() == 1 ? " channel that animates" : " channels that animate") +
+                    " no node's rotation, translation, scale or weights (the first: animations[" + std::to_string(first.animation) +
+                    "].channels[" + std::to_string(first.channel) + "], " + first.target + "); glTF output keeps them");
 }
 
 void addReads(std::vector<io::NamedPath>& reads, const std::string& path, const LoadedInput& input, const std::string& role) {

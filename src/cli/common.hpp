@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "rotkey/express.hpp"
 #include "rotkey/io/file.hpp"
 #include "rotkey/io/format.hpp"
 #include "rotkey/io/gltf.hpp"
@@ -27,6 +28,10 @@ void reportWarning(const CommonOptions& common, const std::string& file, const s
 void reportNote(const CommonOptions& common, const std::string& what);
 // "rotkey: ..." progress detail, only with -v.
 void reportVerbose(const CommonOptions& common, const std::string& what);
+// A warning when output Euler keys of `track_name` come within 1° of gimbal lock: there the
+// angles change fast for small rotations and per-angle editing in an animation package
+// misbehaves. Nothing for other representations.
+void warnAboutGimbalLock(const CommonOptions& common, const std::string& file, const std::string& track_name, const ExpressedTrack& expressed);
 
 // The name a path has in messages: "standard input" for "-".
 std::string displayName(const std::string& path);
@@ -39,6 +44,10 @@ struct LoadedInput {
   Warnings warnings;
   std::vector<std::pair<double, double>> time_spans;  // defer_gltf_values: see io::GltfInput
 };
+// A warning that JSON output leaves out the input's io::passThroughChannels, naming how many
+// and the first of them. Nothing for other inputs.
+void warnAboutPassThrough(const CommonOptions& common, const std::string& file, const LoadedInput& input);
+
 struct LoadOptions {
   std::string from;                  // --from, for standard input
   bool allow_outside_paths = false;  // --allow-outside-paths

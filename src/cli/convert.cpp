@@ -11,23 +11,15 @@
 #include "validators.hpp"
 
 namespace rotkey::cli {
-namespace {
-
-// Output Euler keys closer than this to gimbal lock get a warning: there the angles change
-// fast for small rotations and per-angle editing in an animation package misbehaves.
-constexpr double kGimbalWarningRad = 1.0 * kPi / 180.0;  // 1 degree
-
-}  // namespace
-
 void setupConvert(CLI::App& app, ConvertOptions& options) {
   CLI::App* convert = app.add_subcommand(
       "convert",
       "Change file format and/or rotation representation without changing what plays.\n"
       "Example: rotkey convert clip.json -o clip.glb\n"
       "         rotkey convert model.glb -o clip.json --rotation euler --order ZXY --unit deg");
-  convert->add_option("input", options.input, "Input file (.json, .gltf, .glb), or - for standard input")->required();
+  convert->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh), or - for standard input")->required();
   convert->add_option("-o,--output", options.output, "Output file (.json, .gltf, .glb), or - for standard output")->required();
-  convert->add_option("--from", options.from, "Input format when reading standard input: json, gltf, glb");
+  convert->add_option("--from", options.from, "Input format when reading standard input: json, gltf, glb, bvh");
   convert->add_option("--to", options.to, "Output format when writing standard output: json, gltf, glb");
   convert->add_option("--rotation", options.rotation,
                       "JSON output representation: quaternion, matrix, euler, fixed, heading-pitch-roll, "
@@ -48,7 +40,7 @@ void setupConvert(CLI::App& app, ConvertOptions& options) {
 }
 
 int runConvert(const ConvertOptions& options, const CommonOptions& common) {
-  Result<io::Format> output_format = io::resolveFormat(options.output, options.to, "--to");
+  Result<io::Format> output_format = io::resolveOutputFormat(options.output, options.to, "--to");
   if (!output_format.ok()) return reportError("", output_format.status());
   const bool json_output = output_format.value() == io::Format::kJson;
   Result<RotationChoice> choice = parseRotationOptions(options.rotation, options.order, options.frame, options.unit);
@@ -65,6 +57,7 @@ int runConvert(const ConvertOptions& options, const CommonOptions& common) {
   Result<LoadedInput> loaded = loadInput(options.input, load);
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : input_name, loaded.status());
   for (const std::string& warning : loaded.value().warnings) reportWarning(common, input_name, warning);
+  if (json_output) warnAboutPassThrough(common, input_name, loaded.value());
   LoadedInput input = std::move(loaded).value();
   std::vector<io::NamedPath> reads, writes;
   addReads(reads, options.input, input, "the input");
@@ -89,12 +82,7 @@ int runConvert(const ConvertOptions& options, const CommonOptions& common) {
                              std::to_string(expressed.inserted) + " slerp keys inserted (max error " +
                              formatNumberShort(expressed.max_error_rad * 180 / kPi) + " deg)");
     }
-    if (expressed.min_gimbal_distance_rad < kGimbalWarningRad) {
-      reportWarning(common, input_name,
-                    trackName(track) + ": a key is " +
-                        formatNumberShort(expressed.min_gimbal_distance_rad * 180 / kPi) +
-                        " deg from gimbal lock in this Euler order");
-    }
+    warnAboutGimbalLock(common, input_name, trackName(track), expressed);
     output.tracks.push_back(std::move(expressed.track));
   }
 

@@ -61,6 +61,8 @@ int runInspect(const InspectOptions& options, const CommonOptions& common) {
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : name, loaded.status());
   for (const std::string& warning : loaded.value().warnings) reportWarning(common, name, warning);
   const auto animations = byAnimation(loaded.value().clip);
+  const std::vector<io::PassThroughChannel> kept =
+      loaded.value().asset ? io::passThroughChannels(*loaded.value().asset) : std::vector<io::PassThroughChannel>{};
   std::string out;
   if (options.json) {
     out = "{\"file\": " + jsonString(options.input) + ", \"format\": \"" + io::formatName(loaded.value().format) + "\", \"animations\": [";
@@ -84,7 +86,14 @@ int runInspect(const InspectOptions& options, const CommonOptions& common) {
       }
       out += channels.empty() ? "]}" : "\n  ]}";
     }
-    out += animations.empty() ? "]}\n" : "\n]}\n";
+    out += animations.empty() ? "]" : "\n]";
+    // Channels that are not tracks: glTF output keeps them, JSON output leaves them out.
+    out += ", \"kept_channels\": [";
+    for (size_t k = 0; k < kept.size(); ++k) {
+      out += (k ? ",\n  " : "\n  ") + std::string("{\"animation\": ") + std::to_string(kept[k].animation) + ", \"animation_name\": " +
+             jsonString(kept[k].animation_name) + ", \"channel\": " + std::to_string(kept[k].channel) + ", \"target\": " + jsonString(kept[k].target) + "}";
+    }
+    out += kept.empty() ? "]}\n" : "\n]}\n";
   } else {
     out = name + " (" + io::formatName(loaded.value().format) + "): " + std::to_string(animations.size()) + " animation" +
           (animations.size() == 1 ? "" : "s") + "\n";
@@ -98,6 +107,15 @@ int runInspect(const InspectOptions& options, const CommonOptions& common) {
         const Track& t = *c.track;
         rows.push_back({t.node >= 0 ? std::to_string(t.node) : "-", t.target.empty() ? "-" : t.target, pathName(t.path), interpolationName(t.interpolation),
                         std::to_string(t.keyCount()), formatNumberRounded(t.times.front()), formatNumberRounded(t.times.back()), t.storage, notes(c)});
+      }
+      out += formatTable(rows);
+    }
+    if (!kept.empty()) {
+      out += "\n" + std::to_string(kept.size()) + " channel" + (kept.size() == 1 ? "" : "s") +
+             " animating no node's rotation, translation, scale or weights (glTF output keeps them, JSON output cannot):\n";
+      std::vector<std::vector<std::string>> rows = {{"animation", "channel", "target"}};
+      for (const io::PassThroughChannel& k : kept) {
+        rows.push_back({std::to_string(k.animation) + (k.animation_name.empty() ? "" : " \"" + k.animation_name + "\""), std::to_string(k.channel), k.target});
       }
       out += formatTable(rows);
     }

@@ -14,6 +14,7 @@
 #include "plot.hpp"
 #include "sample.hpp"
 #include "resample.hpp"
+#include "suggest.hpp"
 
 int main(int argc, char** argv) {
   rotkey::cli::restartWithHugePageHeapForBigInputs(argc, argv);
@@ -61,7 +62,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // Every other CLI11 error is a usage error: exit code 1 of the contract.
-    std::cerr << "rotkey: error: " << e.what() << "\nRun 'rotkey --help' for usage.\n";
+    const std::string near = suggestion(app, argc, argv);
+    std::cerr << "rotkey: error: " << (near.empty() ? e.what() : near) << "\nRun 'rotkey --help' for usage.\n";
     return 1;
   }
 

@@ -1,7 +1,9 @@
 #include "plot.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 
 #include "rotation_options.hpp"
 #include "rotkey/number_format.hpp"
@@ -80,6 +82,17 @@ std::string polyline(const std::vector<std::pair<double, double>>& points, const
   return out + "\"/>\n";
 }
 
+// plot writes SVG: an output named for another format (curves.png) or a folder is refused.
+Status svgOutputName(const std::string& path) {
+  if (path == "-") return {};
+  std::error_code error;
+  if (path.back() == '/' || std::filesystem::is_directory(path, error)) return {Code::kOutputFailed, "", "cannot write " + path + ": is a directory"};
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (!extension.empty() && extension != ".svg") return {Code::kUsage, "", path + ": plot writes SVG; name the output .svg"};
+  return {};
+}
+
 }  // namespace
 
 void setupPlot(CLI::App& app, PlotOptions& options) {
@@ -106,6 +119,7 @@ int runPlot(const PlotOptions& options, const CommonOptions& common) {
   if (format.representation != Representation::kQuaternion && !euler) {
     return reportError("", {Code::kUsage, "", "plot draws quaternions or Euler/fixed angles"});
   }
+  if (Status named = svgOutputName(options.output); !named.ok()) return reportError("", named);
   Status spared = io::checkStandardOutputIsNotAnInput({options.input}, {options.output});
   if (!spared.ok()) return reportError("", spared);
   const std::string name = displayName(options.input);

@@ -41,9 +41,9 @@ void setupResample(CLI::App& app, ResampleOptions& options) {
       "resample",
       "Resample every channel onto a grid of times, optionally reducing keys within a tolerance.\n"
       "Example: rotkey resample mocap.glb -o clip.glb --fps 30 --method bezier --tolerance 0.1 --report -");
-  resample->add_option("input", options.input, "Input file (.json, .gltf, .glb), or - for standard input")->required();
+  resample->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh), or - for standard input")->required();
   resample->add_option("-o,--output", options.output, "Output file (.json, .gltf, .glb), or - for standard output")->required();
-  resample->add_option("--from", options.from, "Input format when reading standard input: json, gltf, glb");
+  resample->add_option("--from", options.from, "Input format when reading standard input: json, gltf, glb, bvh");
   resample->add_option("--to", options.to, "Output format when writing standard output: json, gltf, glb");
   auto* fps = resample->add_option("--fps", options.fps, "Grid rate: t_k = t_first + k / fps, through the last key")->check(positiveNumber());
   auto* times = resample->add_option("--times", options.times, "Explicit grid: T0,T1,... (seconds, increasing)");
@@ -80,7 +80,7 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
     if (!parsed.ok()) return reportError("", parsed.status());
     explicit_times = std::move(parsed).value();
   }
-  Result<io::Format> output_format = io::resolveFormat(options.output, options.to, "--to");
+  Result<io::Format> output_format = io::resolveOutputFormat(options.output, options.to, "--to");
   if (!output_format.ok()) return reportError("", output_format.status());
   const bool json_output = output_format.value() == io::Format::kJson;
   Result<RotationChoice> choice = parseRotationOptions(options.rotation, options.order, options.frame, options.unit);
@@ -96,6 +96,7 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
   Result<LoadedInput> loaded = loadInput(options.input, {options.from, options.allow_outside_paths, options.scale, options.strict, true});
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : input_name, loaded.status());
   for (const std::string& warning : loaded.value().warnings) reportWarning(common, input_name, warning);
+  if (json_output) warnAboutPassThrough(common, input_name, loaded.value());
   LoadedInput& input = loaded.value();
   std::vector<io::NamedPath> reads, writes;
   addReads(reads, options.input, input, "the input");
@@ -231,11 +232,14 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
     const Track& track = tracks[n];
     ResampledTrack& resampled = results[n];
     for (const std::string& warning : resampled.report.warnings) reportWarning(common, input_name, channel_name(track) + ": " + warning);
+    for (const std::string& note : resampled.report.notes) reportNote(common, input_name + ": " + channel_name(track) + ": " + note);
     if (kind == OutputKind::kGltf) {
       output.tracks.push_back(std::move(resampled.track));  // already sign-continuous quaternions
     } else {
       const RotationFormat format = choice.value().format.value_or(track.format);
-      output.tracks.push_back(expressTrack(resampled.track, format, kind, 1e-6).track);
+      ExpressedTrack expressed = expressTrack(resampled.track, format, kind, 1e-6);
+      warnAboutGimbalLock(common, input_name, channel_name(track), expressed);
+      output.tracks.push_back(std::move(expressed.track));
     }
     reports.push_back({&track, std::move(resampled.report)});
   }

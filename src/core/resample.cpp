@@ -18,8 +18,8 @@
 namespace rotkey {
 namespace {
 
-// Euler input keys nearer than this to gimbal lock are reported.
-constexpr double kGimbalWarningRad = kPi / 180.0;  // 1 degree
+// Euler input keys nearer than this to gimbal lock get a note.
+constexpr double kGimbalNoteRad = kPi / 180.0;  // 1 degree
 // Sub-samples per output interval used to measure how far the curve turns inside it.
 constexpr int kArcSamples = 8;
 // Check points inside every output interval: at least this many, evenly spaced...
@@ -413,16 +413,17 @@ void appendSplit(const RotationCurve& curve, double t0, double t1, KeySequence& 
   appendSample(curve, t1, out);
 }
 
-// A warning about input keys near gimbal lock, for Euler-like tracks.
-void warnAboutGimbalLock(const Track& track, const std::vector<Quat>& keys, ResampleReport& report) {
+// A note about input keys near gimbal lock, for Euler-like tracks: their quaternions are exact,
+// but the user may want to know where the clip's own angles were ill-conditioned.
+void noteGimbalLock(const Track& track, const std::vector<Quat>& keys, ResampleReport& report) {
   if (track.format.representation != Representation::kEuler && track.format.representation != Representation::kHeadingPitchRoll) return;
   double nearest = kPi;
   for (size_t k = 0; k < track.keyCount(); ++k) {
     double p[3];
     nearest = std::min(nearest, parametersFromQuat(track.format, keys[k], nullptr, p));
   }
-  if (nearest < kGimbalWarningRad) {
-    report.warnings.push_back("an input key is " + formatNumberShort(nearest * 180 / kPi) + " deg from gimbal lock in its Euler order");
+  if (nearest < kGimbalNoteRad) {
+    report.notes.push_back("an input key is " + formatNumberShort(nearest * 180 / kPi) + " deg from gimbal lock in its Euler order");
   }
 }
 
@@ -517,7 +518,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   ResampledTrack out;
   ResampleReport& report = out.report;
   report.keys_in = track.keyCount();
-  warnAboutGimbalLock(track, rotations, report);  // sign-blind
+  noteGimbalLock(track, rotations, report);  // sign-blind
   const Interpolation interpolation = interpolationOf(options.method, track);
   const RotationCurve curve = continuous_signs ? RotationCurve(track, interpolation, std::move(rotations), std::move(*continuous_signs))
                                                : RotationCurve(track, interpolation, std::move(rotations));

@@ -46,4 +46,22 @@ Result<Format> resolveFormat(const std::string& path, const std::string& forced,
                        ".bvh, or " + option + ")"};
 }
 
+Result<Format> resolveOutputFormat(const std::string& path, const std::string& forced, const char* option) {
+  std::error_code error;
+  if (path != "-" && (path.back() == '/' || std::filesystem::is_directory(path, error))) {
+    return Status{Code::kOutputFailed, "", "cannot write " + path + ": is a directory"};
+  }
+  Result<Format> format = resolveFormat(path, forced, option);
+  if (!format.ok()) return format;
+  if (format.value() == Format::kBvh) return Status{Code::kUsage, "", "rotkey reads BVH but does not write it (use json, gltf or glb)"};
+  std::string extension = std::filesystem::path(path).extension().string();
+  if (!extension.empty()) extension.erase(0, 1);
+  const std::optional<Format> named = path == "-" ? std::nullopt : formatFromName(extension);
+  if (named && *named != format.value()) {
+    return Status{Code::kUsage, "", std::string(option) + " " + forced + " writes " + formatName(format.value()) + ", but " + path +
+                                        " names a ." + extension + " file"};
+  }
+  return format;
+}
+
 }  // namespace rotkey::io

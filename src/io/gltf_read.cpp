@@ -580,4 +580,23 @@ std::string nodeName(const GltfAsset& asset, size_t node) {
   return n.value("name", "");
 }
 
+std::vector<PassThroughChannel> passThroughChannels(const GltfAsset& asset) {
+  std::vector<PassThroughChannel> out;
+  for (const GltfAsset::PassThrough& p : asset.pass_through) {
+    const json& animation = asset.document["animations"][static_cast<size_t>(p.animation)];
+    const json& target = animation["channels"][static_cast<size_t>(p.channel)]["target"];
+    const json* name = animation.contains("name") ? &animation["name"] : nullptr;
+    std::string where = target.contains("path") && target["path"].is_string() ? "path " + target["path"].get<std::string>() : "no path";
+    const json* pointer = nullptr;
+    if (target.contains("extensions") && target["extensions"].is_object() && target["extensions"].contains("KHR_animation_pointer")) {
+      const json& extension = target["extensions"]["KHR_animation_pointer"];
+      if (extension.is_object() && extension.contains("pointer") && extension["pointer"].is_string()) pointer = &extension["pointer"];
+    }
+    if (pointer) where = pointer->get<std::string>();
+    else if (!target.contains("node")) where += " without a node";
+    out.push_back({p.animation, name && name->is_string() ? name->get<std::string>() : std::string(), p.channel, std::move(where)});
+  }
+  return out;
+}
+
 }  // namespace rotkey::io

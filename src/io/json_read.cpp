@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -53,6 +54,9 @@ class TrackReader {
     return std::move(out_);
   }
 
+  // The largest Euler angle of a track that gave no "unit", read as radians; 0 otherwise.
+  double largestUnitlessAngle() const { return largest_unitless_angle_; }
+
  private:
   const json& track_;
   std::string pointer_;
@@ -60,6 +64,8 @@ class TrackReader {
   Track out_;
   Status error_;
   double angle_scale_ = 1.0;  // degrees to radians when unit is "deg"
+  bool unit_given_ = false;
+  double largest_unitless_angle_ = 0;
   bool quaternion_wxyz_ = false;
   bool matrix_column_major_ = false;
 
@@ -136,6 +142,7 @@ class TrackReader {
       return failed(pointer_, "missing \"rotation\" (quaternion, matrix, euler, fixed, heading-pitch-roll, axis-angle or rotation-vector)");
     }
     if (!unit.empty()) {
+      unit_given_ = true;
       if (unit == "deg") angle_scale_ = kPi / 180.0;
       else if (unit != "rad") return failed(child(pointer_, "unit"), "unknown unit \"" + unit + "\" (use deg or rad)");
     }
@@ -325,6 +332,7 @@ class TrackReader {
       case Representation::kHeadingPitchRoll: {
         if (!readNumbers(value, where, 3, p, "angles")) return false;
         for (int n = 0; n < 3; ++n) p[n] *= angle_scale_;
+        if (!unit_given_) largest_unitless_angle_ = std::max({largest_unitless_angle_, std::fabs(p[0]), std::fabs(p[1]), std::fabs(p[2])});
         *q = quatFromParameters(out_.format, p);
         return true;
       }
@@ -428,7 +436,6 @@ std::string trackKey(const Track& track) {
 }  // namespace
 
 Result<Clip> readKeyframesJson(const std::string& text, Warnings* warnings) {
-  (void)warnings;
   if (Status depth = checkJsonDepth(text); !depth.ok()) return depth;
   json document;
   try {
@@ -480,8 +487,14 @@ Result<Clip> readKeyframesJson(const std::string& text, Warnings* warnings) {
   std::map<std::string, size_t> seen;
   for (size_t n = 0; n < tracks->size(); ++n) {
     const std::string pointer = "/tracks/" + std::to_string(n);
-    Result<Track> track = TrackReader((*tracks)[n], pointer, file_fps).read();
+    TrackReader reader((*tracks)[n], pointer, file_fps);
+    Result<Track> track = reader.read();
     if (!track.ok()) return track.status();
+    // Degrees given without "unit" read as radians: an animation package's 90 becomes 14 turns.
+    if (warnings && reader.largestUnitlessAngle() > 2 * kPi) {
+      warnings->push_back(pointer + ": angles reach " + formatNumberShort(reader.largestUnitlessAngle()) +
+                          " with no \"unit\" and are read as radians; if they are degrees, say \"unit\": \"deg\"");
+    }
     auto [it, inserted] = seen.emplace(trackKey(track.value()), n);
     if (!inserted) {
       return invalidInput(pointer, std::string("a second ") + pathName(track.value().path) + " track for the same target in the same animation (first at /tracks/" + std::to_string(it->second) + ")");

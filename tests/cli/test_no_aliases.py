@@ -71,8 +71,8 @@ CLASHES = [
      None),  # clip.bin is not read: no clash
     (["convert", "model.gltf", "--into", "model.gltf", "-o", "skin.gltf"],
      None),
-    (["plot", "clip.json", "-o", "clip.json"],
-     "cannot write clip.json (-o clip.json): it is the input clip.json, which this command reads"),
+    (["plot", "model.gltf", "-o", "link.svg"],
+     "cannot write link.svg (-o link.svg): it is the input model.gltf, which this command reads"),
     (["batch", "resample", "--fps", "5", "-o", "out", "clip.json", "model.gltf", "--report", "b.bin"],
      "cannot write b.bin (--report b.bin): it is buffers[0] of the input model.gltf (b.bin), which this command reads"),
     (["batch", "convert", "--to", "gltf", "-o", ".", "model.gltf", "b.json"],
@@ -86,6 +86,7 @@ CLASHES = [
 def test_a_path_written_that_is_read_or_written_besides_is_exit_4_and_nothing_changes(tmp_path, args, message):
     src = make_tree(tmp_path)
     (src / "link.json").symlink_to("clip.json" if "-o" in args and args[args.index("-o") + 1] == "link.json" else "model.gltf")
+    (src / "link.svg").symlink_to("model.gltf")  # plot writes only .svg names
     (src / "sub").mkdir()
     if "b.json" in args:
         shutil.copy(SAMPLE, src / "b.json")

@@ -143,4 +143,15 @@ std::string gltfBinPath(const std::string& output_path);
 size_t nodeCount(const GltfAsset& asset);
 std::string nodeName(const GltfAsset& asset, size_t node);
 
+// A channel of the asset that is not a node's rotation, translation, scale or weights
+// (KHR_animation_pointer's, or one without a node): glTF output keeps it as it was, JSON
+// output cannot hold it.
+struct PassThroughChannel {
+  int animation;
+  std::string animation_name;  // empty when unnamed
+  int channel;
+  std::string target;  // the pointer ("/materials/0/pbrMetallicRoughness/baseColorFactor"), or "path X without a node"
+};
+std::vector<PassThroughChannel> passThroughChannels(const GltfAsset& asset);
+
 }  // namespace rotkey::io

@@ -190,7 +190,9 @@ emit("gltf/node_name_number.gltf", gltf(lambda d: d["nodes"][0].update(name=5)),
 emit("gltf/interpolation_null.gltf", gltf(lambda d: sampler(d).update(interpolation=None)), GLTF, "animations[0].samplers[0].interpolation: must be a string, got null")
 emit("gltf/not_an_object.gltf", "[]", GLTF, "/: not a glTF asset (the JSON is an array, not an object)")
 emit("gltf/a_number.gltf", "42", GLTF, "/: not a glTF asset (the JSON is a number, not an object)")
-emit("gltf/not_json.gltf", "glTF\x02\x00\x00\x00", GLTF, "line 1, column 1: not valid glTF JSON: syntax error while parsing value - invalid literal; last read: 'g'")
+# A GLB is known by its bytes, whatever its name says.
+emit("gltf/glb_named_gltf.gltf", "glTF\x02\x00\x00\x00", GLTF, "GLB header: file has 8 bytes, a GLB header needs 12")
+emit("json/glb_named_json.json", "glTF\x02\x00\x00\x00", GOOD, "this is a GLB, not keyframe JSON: name it .glb or pass --from glb")
 emit("gltf/duplicate_key.gltf", GLTF[:-2] + ',\n "animations": []\n}', GLTF, "/animations: the key \"animations\" is given twice (line 56, column 2 and line 76, column 2): JSON keys must be unique")
 with open(os.path.join(HERE, "gltf", "twins", "buffer.bin"), "wb") as f:
     f.write(BINARY)
