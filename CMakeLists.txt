@@ -92,8 +92,8 @@ add_library(rotkey_io STATIC
 target_compile_definitions(rotkey_io PRIVATE ROTKEY_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(rotkey_io PUBLIC rotkey_core PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 
-add_executable(rotkey
-  src/cli/main.cpp
+# cli: the commands, as a library the tests link; main.cpp parses and dispatches.
+add_library(rotkey_cli STATIC
   src/cli/huge_page_heap.cpp
   src/cli/common.cpp
   src/cli/rotation_options.cpp
@@ -112,9 +112,12 @@ add_executable(rotkey
   src/cli/plot.cpp
   src/cli/batch.cpp
 )
-target_compile_definitions(rotkey PRIVATE ROTKEY_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)
-target_link_libraries(rotkey PRIVATE rotkey_io CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(rotkey_cli PUBLIC rotkey_io CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+
+add_executable(rotkey src/cli/main.cpp)
+target_compile_definitions(rotkey PRIVATE ROTKEY_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rotkey PRIVATE rotkey_cli)
 
 if(ROTKEY_FUZZ)
   add_subdirectory(fuzz)

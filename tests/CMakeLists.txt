@@ -19,18 +19,15 @@ add_executable(rotkey_unit_tests
   unit/test_pending_outputs.cpp
   unit/test_write_ahead.cpp
   unit/test_utf8.cpp
-  # The command line's WriteAhead, for its way back that no command reaches.
-  ${PROJECT_SOURCE_DIR}/src/cli/write_ahead.cpp
-  ${PROJECT_SOURCE_DIR}/src/cli/output.cpp
 )
 # For the headers inside src/ ("cli/write_ahead.hpp", "io/utf8.hpp").
 target_include_directories(rotkey_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rotkey_unit_tests PRIVATE rotkey_io GTest::gtest_main)
+target_link_libraries(rotkey_unit_tests PRIVATE rotkey_cli GTest::gtest_main)
 target_compile_definitions(rotkey_unit_tests PRIVATE ROTKEY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(rotkey_unit_tests DISCOVERY_MODE PRE_TEST)
 
 # Command-line and oracle tests run the built executable; ROTKEY names it.
-set(ROTKEY_TEST_ENV "ROTKEY=$<TARGET_FILE:rotkey>;ROTKEY_SOURCE_DIR=${PROJECT_SOURCE_DIR};ROTKEY_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
+set(ROTKEY_TEST_ENV "ROTKEY=$<TARGET_FILE:rotkey>;ROTKEY_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 foreach(script IN ITEMS cli/test_cli_convert.py cli/test_output_safety.py cli/test_no_aliases.py cli/test_names_and_messages.py cli/test_bad_corpus.py cli/test_resample.py cli/test_tools.py cli/test_schema.py cli/test_huge_page_heap.py oracle/test_scipy_oracle.py gltf/test_gltf_roundtrip.py gltf/test_gltf_features.py gltf/test_gltf_errors.py bvh/test_bvh.py)
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${script})

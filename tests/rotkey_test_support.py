@@ -7,7 +7,6 @@ import numpy as np
 
 ROTKEY = os.environ.get("ROTKEY", os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "build", "rotkey"))
 SOURCE_DIR = os.environ.get("ROTKEY_SOURCE_DIR", os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-SHARED_DATA = os.environ.get("ROTKEY_SHARED_DATA", os.path.join(SOURCE_DIR, "..", "shared", "data"))
 
 
 def run(*args, stdin=None):

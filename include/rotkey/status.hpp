@@ -9,7 +9,7 @@
 
 namespace rotkey {
 
-// The exit codes of the contract (../shared/CONTRACT.md), so a Status maps to one directly.
+// The exit codes of the command line (docs/cli.md), so a Status maps to one directly.
 enum class Code {
   kOk = 0,
   kUsage = 1,         // unknown option, missing or malformed argument

@@ -1,4 +1,4 @@
-// The --report JSON of resample (../shared/CONTRACT.md).
+// The --report JSON of resample (docs/cli.md).
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// The JSON keyframe format, version 1 (../shared/CONTRACT.md, docs/keyframes.schema.json).
+// The JSON keyframe format, version 1 (docs/format.md, docs/keyframes.schema.json).
 #pragma once
 
 #include <string>
