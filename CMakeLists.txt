@@ -42,6 +42,13 @@ find_package(nlohmann_json REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# platform: what rotkey asks of the kernel and the C library (mapping, pages, heap, prefetch).
+add_library(rotkey_platform STATIC
+  src/platform/memory.cpp
+  src/platform/huge_page_heap.cpp
+)
+target_include_directories(rotkey_platform PUBLIC include)
+
 # core: rotation math and tracks, GLM only.
 add_library(rotkey_core STATIC
   src/core/number_format.cpp
@@ -65,7 +72,7 @@ add_library(rotkey_core STATIC
   src/core/value_error.cpp
 )
 target_include_directories(rotkey_core PUBLIC include)
-target_link_libraries(rotkey_core PUBLIC glm::glm)
+target_link_libraries(rotkey_core PUBLIC rotkey_platform glm::glm)
 
 # io: files, JSON keyframes, glTF; never prints.
 add_library(rotkey_io STATIC
@@ -94,7 +101,6 @@ target_link_libraries(rotkey_io PUBLIC rotkey_core PRIVATE nlohmann_json::nlohma
 
 # cli: the commands, as a library the tests link; main.cpp parses and dispatches.
 add_library(rotkey_cli STATIC
-  src/cli/huge_page_heap.cpp
   src/cli/common.cpp
   src/cli/rotation_options.cpp
   src/cli/convert.cpp

@@ -64,15 +64,6 @@ class WideSegmentCursor {
   size_t lowest_from_ = 1;
   size_t at_ = 0;
 };
-// Asks for the keys some way after key k of a pass over them. Each of a channel's passes
-// (reading, the walk, encoding) writes more than the core's cache holds, so the next finds
-// most of it gone: perf showed half the slerp walk's time spent waiting for keys, and much of
-// encoding's. 64 keys, 2 KiB, cover a few samples' memory latency.
-inline void prefetchKeysAfter(const std::vector<Quat>& keys, size_t k) {
-#if defined(__GNUC__)
-  if (!keys.empty()) __builtin_prefetch(&keys[std::min(k + 64, keys.size() - 1)]);
-#endif
-}
 constexpr double kNarrowSegmentDot = 0.99619469809174553;  // cos 5°, the half-angle of 10°
 // What angularDistanceUpperBound gives such a pair at most: π·sin 5° (before rounding).
 constexpr double kNarrowSegmentTurnBound = kPi * 0.08715574274765817;

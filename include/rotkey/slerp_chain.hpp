@@ -11,6 +11,7 @@
 
 #include "rotkey/interpolate.hpp"
 #include "rotkey/key_snap.hpp"
+#include "rotkey/platform/memory.hpp"
 #include "rotkey/quat.hpp"
 
 namespace rotkey {
@@ -45,7 +46,7 @@ class SlerpChain {
       previous_u_ = u;
       started_ = true;
     }
-    prefetchKeysAfter(keys_, segment);
+    platform::prefetchAfter(keys_, segment);
     if (u == 0) return keys_[segment];
     return between();
   }

@@ -1,12 +1,11 @@
 // rotkey: parse the command line, dispatch to one subcommand, return its exit code.
-#include <malloc.h>
-
 #include <CLI/CLI.hpp>
 #include <clocale>
 #include <iostream>
 
 #include "common.hpp"
-#include "huge_page_heap.hpp"
+#include "rotkey/platform/huge_page_heap.hpp"
+#include "rotkey/platform/memory.hpp"
 #include "batch.hpp"
 #include "convert.hpp"
 #include "diff.hpp"
@@ -17,14 +16,9 @@
 #include "suggest.hpp"
 
 int main(int argc, char** argv) {
-  rotkey::cli::restartWithHugePageHeapForBigInputs(argc, argv);
+  rotkey::platform::restartWithHugePageHeapForBigInputs(argc, argv);
   std::setlocale(LC_ALL, "C");  // numbers are written the same everywhere
-  // Each channel's work allocates and frees a few megabytes. glibc would hand such blocks back
-  // to the system and fault them in again, zeroed, for the next channel (a fifth of the
-  // resample time of a 10M-key file): keep them for reuse, and map only blocks of 64 MiB or
-  // more (whole input and output buffers) on their own, so that freeing those returns them.
-  mallopt(M_MMAP_THRESHOLD, 64 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  rotkey::platform::keepFreedBlocksForReuse();  // each channel's work allocates and frees a few MB
   using namespace rotkey::cli;
 
   CLI::App app{"rotkey: orientation keyframes for glTF - read any rotation representation, "

@@ -3,6 +3,7 @@
 #include "rotkey/chord.hpp"
 #include "rotkey/interpolate.hpp"
 #include "rotkey/key_snap.hpp"
+#include "rotkey/platform/memory.hpp"
 #include "rotkey/refine.hpp"
 
 namespace rotkey {
@@ -17,7 +18,7 @@ bool ChainIntervals::accept(double t0, const Quat& start, double t1, std::vector
   // t0 and t1 within the keys, the keys inside (and the one before t1, when there are none)
   // clear of t1's snap, the first inside clear of t0's, and the key at t1 on it or clear.
   if (after_t0_ == 0 || from_t1 == n) return false;
-  prefetchKeysAfter(keys, from_t1);
+  platform::prefetchAfter(keys, from_t1);
   const double snap1 = keySnapSeconds(t1);
   if (!(key_times[from_t1 - 1] < t1 - snap1) || !(key_times[from_t1] == t1 || key_times[from_t1] > t1 + snap1)) return false;
   if (after_t0_ < from_t1 && !(key_times[after_t0_] > t0 + keySnapSeconds(t0))) return false;

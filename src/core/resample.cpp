@@ -1,3 +1,4 @@
+#include "rotkey/platform/memory.hpp"
 #include "rotkey/resample.hpp"
 
 #include <algorithm>
@@ -649,7 +650,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
         // walk would find.
         size_t j = previous.segment + 1;
         while (j + 1 < keys.size() && keys[j] < t) ++j;
-        prefetchKeysAfter(curve.keys(), j);
+        platform::prefetchAfter(curve.keys(), j);
         const bool on_key = j + 1 < keys.size() && keys[j] == t && keys[j - 1] < t - keySnapSeconds(t);
         const SegmentPosition p = on_key ? SegmentPosition{j, 0.0} : walk.position(t);
         const bool wide = !narrowTurnsLess(curve, previous, p) && segmentTurnBounds(curve, previous, p) >= kMaxSlerpSegmentRad && too_wide(grid[k - 1], t);

@@ -1,7 +1,6 @@
 #include "rotkey/io/file.hpp"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -12,6 +11,8 @@
 #include <filesystem>
 #include <random>
 #include <tuple>
+
+#include "rotkey/platform/memory.hpp"
 
 namespace rotkey::io {
 namespace {
@@ -58,18 +59,6 @@ bool writeAllAt(int fd, const char* bytes, size_t size, uint64_t offset) {
   return true;
 }
 
-// madvise for the pages of `page` bytes that lie wholly inside [data, data + size).
-void adviseWholePages(const void* data, size_t size, uintptr_t page, int advice) {
-  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + page - 1) & ~(page - 1);
-  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + size) & ~(page - 1);
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, advice);
-}
-
-// Asks the kernel to back [data, data + size) with 2 MiB pages where it can (transparent huge
-// pages): a buffer of hundreds of megabytes then costs hundreds of page faults instead of tens
-// of thousands. Call it before the memory is first touched; it changes nothing else.
-void adviseHugePages(const void* data, size_t size) { adviseWholePages(data, size, uintptr_t(2) << 20, MADV_HUGEPAGE); }
-
 // Reads everything left in fd into `bytes`, straight into its storage; `bytes` may come
 // presized (to the file's size plus one, so the end is seen without growing).
 template <typename Storage>
@@ -109,7 +98,7 @@ Result<Storage> readInputAs(const std::string& path) {
   // One read of the whole file into storage of its size (+1 to see the end without growing).
   if (S_ISREG(info.st_mode)) {
     bytes.reserve(static_cast<size_t>(info.st_size) + 1);
-    adviseHugePages(bytes.data(), bytes.capacity());
+    platform::adviseHugePages(bytes.data(), bytes.capacity());
     bytes.resize(static_cast<size_t>(info.st_size) + 1);
   }
   const bool ok = readAll(fd, bytes);
@@ -244,8 +233,7 @@ void PageRelease::add(const unsigned char* begin, const unsigned char* end) {
   }
   pending_.emplace(begin, end);
   if (pending_bytes_ < kBatchBytes) return;
-  const auto page = static_cast<uintptr_t>(::sysconf(_SC_PAGESIZE));
-  for (const auto& [from, to] : pending_) adviseWholePages(from, static_cast<size_t>(to - from), page, MADV_DONTNEED);
+  for (const auto& [from, to] : pending_) platform::releasePages(from, static_cast<size_t>(to - from));
   pending_.clear();
   pending_bytes_ = 0;
 }
@@ -268,18 +256,10 @@ Result<SharedBytes> readInputShared(const std::string& path) {
   // Only a regular file is opened here: opening a named pipe to look at it would take its
   // writer's first bytes, or block, before readInputBytes opens it again.
   if (path != "-" && ::stat(path.c_str(), &named) == 0 && S_ISREG(named.st_mode)) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    struct stat info {};
-    if (fd >= 0 && ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0) {
-      const size_t size = static_cast<size_t>(info.st_size);
-      void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
-      ::close(fd);
-      if (mapped != MAP_FAILED) {
-        std::shared_ptr<const void> owner(mapped, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
-        return SharedBytes(std::move(owner), static_cast<const unsigned char*>(mapped), size, std::make_shared<PageRelease>(static_cast<const unsigned char*>(mapped), size));
-      }
-    } else if (fd >= 0) {
-      ::close(fd);
+    size_t size = 0;
+    if (std::shared_ptr<const void> mapped = platform::mapFile(path, &size)) {
+      const auto* data = static_cast<const unsigned char*>(mapped.get());
+      return SharedBytes(std::move(mapped), data, size, std::make_shared<PageRelease>(data, size));
     }
   }
   // Streams, empty files, and whatever cannot be mapped are read, with readInputBytes' errors.

@@ -7,6 +7,7 @@
 #include "rotkey/io/gltf.hpp"
 #include "rotkey/io/xyzw.hpp"
 #include "rotkey/number_format.hpp"
+#include "rotkey/platform/memory.hpp"
 
 namespace rotkey::io {
 namespace {
@@ -114,7 +115,7 @@ Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* share
         xyzwFromQuat(track.rotations[k], p), p += 4;
         xyzwFromQuat(track.rotation_out_tangents[k], p), p += 4;
       } else {
-        prefetchKeysAfter(track.rotations, k);
+        platform::prefetchAfter(track.rotations, k);
         const Quat& q = track.rotations[k];
         xyzwFromQuat(q * (1 / quatLength(q)), p), p += 4;  // normalised, with one division
       }

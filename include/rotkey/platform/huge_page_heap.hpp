@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <string>
 
-namespace rotkey::cli {
+namespace rotkey::platform {
 
 // An input at least this big is worth the restart (about a millisecond).
 constexpr uint64_t kHugePageHeapInputBytes = uint64_t(64) << 20;
@@ -24,4 +24,4 @@ std::string tunablesWithHugePageHeap(const char* current);
 // Call it first in main, before anything is read or written.
 void restartWithHugePageHeapForBigInputs(int argc, char** argv);
 
-}  // namespace rotkey::cli
+}  // namespace rotkey::platform

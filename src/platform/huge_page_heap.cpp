@@ -1,11 +1,11 @@
-#include "huge_page_heap.hpp"
+#include "rotkey/platform/huge_page_heap.hpp"
 
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdlib>
 
-namespace rotkey::cli {
+namespace rotkey::platform {
 namespace {
 
 constexpr const char* kTunable = "glibc.malloc.hugetlb";
@@ -45,4 +45,4 @@ void restartWithHugePageHeapForBigInputs(int argc, char** argv) {
   else ::unsetenv("GLIBC_TUNABLES");
 }
 
-}  // namespace rotkey::cli
+}  // namespace rotkey::platform
