@@ -31,9 +31,12 @@ constexpr int kMinChecksPerInterval = 7;
 // more than the slack (curveCheckPoints).
 constexpr double kMaxCheckSpacingRad = 0.005;
 constexpr int kMaxChecksPerInterval = 512;
-// Refinement and reduction aim this far inside the tolerance; what is left bounds the curve
-// between check points.
+// Refinement and reduction aim this far inside the tolerance at the check points...
 constexpr double kToleranceMargin = 0.97;
+// ...and the curve between them may stray up to this fraction of it: the rest is headroom for
+// the reduction, whose parabola and path bounds have let chords pass up to 0.6% beyond its
+// limit on the benchmark's holds.
+constexpr double kBetweenChecksEnd = 0.99;
 
 // Slerp between keys is a chain of great-circle arcs: its length, and the largest error of a
 // chord against it, are found at its corners (the input keys), not between them.
@@ -531,8 +534,9 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   const double unchecked_arc = options.tolerance_rad ? longestArcWithoutMiddleCheck(*options.tolerance_rad) : -1;
   const double unchecked_arc_squared = unchecked_arc < 0 ? -1 : unchecked_arc * unchecked_arc;
   // How much farther than at its check points a chord may stray between them (curveCheckPoints,
-  // an R⁴ distance): with a tolerance, what its margin leaves; measuring only, kMeasureSlackRad.
-  const double slack = options.tolerance_rad ? std::sqrt(chordSquaredFromAngle(*options.tolerance_rad)) -
+  // an R⁴ distance): with a tolerance, from kToleranceMargin to kBetweenChecksEnd of it;
+  // measuring only, kMeasureSlackRad.
+  const double slack = options.tolerance_rad ? std::sqrt(chordSquaredFromAngle(*options.tolerance_rad * kBetweenChecksEnd)) -
                                                    std::sqrt(chordSquaredFromAngle(*options.tolerance_rad * kToleranceMargin))
                                              : std::sqrt(chordSquaredFromAngle(kMeasureSlackRad));
   double excess = 0;  // the largest of the accepted and measured intervals'
