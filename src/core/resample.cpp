@@ -201,7 +201,9 @@ bool turnsTooFar(const RotationCurve& curve, double t0, double t1) {
 // tolerance).
 [[gnu::noinline]] double curveCheckPoints(const RotationCurve& curve, double t0, const Quat& q0, double t1, const Quat& q1, double slack,
                                           std::vector<double>& times, std::vector<Quat>& values) {
-  const auto [first, last] = keysInside(curve, t0, t1);
+  // Not a structured binding: place() below captures them, which C++17 does not allow of one.
+  const auto inside = keysInside(curve, t0, t1);
+  const auto first = inside.first, last = inside.second;
   const auto add = [&](double t, const Quat& q) {
     times.push_back(t);
     values.push_back(q);
