@@ -517,6 +517,271 @@ std::vector<double> uniformGrid(double first, double last, double fps) {
 
 namespace {
 
+// The passes of resampleRotations, in order: sample the grid into dense keys (step keys, the
+// slerp chain, any other curve, or any curve refined to a tolerance), gather the check points
+// of the dense intervals, reduce the dense keys within the tolerance, and measure what glTF
+// plays against the intended curve.
+
+// The check points the tolerance refinement accepted, in order, for the intervals it accepted
+// (output segments): the measurement needs the same points again.
+struct AcceptedChecks {
+  std::vector<AcceptedInterval> intervals;
+  std::vector<double> times;
+  std::vector<Quat> values;
+};
+
+// How check points are placed: checkPoints' pieces with a chord squared up to
+// `unchecked_arc_squared` get no middle point (with a tolerance, their ends bound them), and
+// curveCheckPoints keeps its allowance between points within `slack` (an R⁴ distance).
+struct CheckPlacement {
+  double unchecked_arc_squared;
+  double slack;
+};
+
+CheckPlacement checkPlacement(const ResampleOptions& options) {
+  const double unchecked_arc = options.tolerance_rad ? longestArcWithoutMiddleCheck(*options.tolerance_rad) : -1;
+  // With a tolerance, the allowance runs from kToleranceMargin to kBetweenChecksEnd of it;
+  // measuring only, it is kMeasureSlackRad.
+  const double slack = options.tolerance_rad ? std::sqrt(chordSquaredFromAngle(*options.tolerance_rad * kBetweenChecksEnd)) -
+                                                   std::sqrt(chordSquaredFromAngle(*options.tolerance_rad * kToleranceMargin))
+                                             : std::sqrt(chordSquaredFromAngle(kMeasureSlackRad));
+  return {unchecked_arc < 0 ? -1 : unchecked_arc * unchecked_arc, slack};
+}
+
+// Step keys: a key at each grid time and, with a tolerance, at every input key inside the grid
+// too: a step curve changes only there, and a grid alone would hold each old value until the
+// next grid time.
+void sampleStepKeys(const RotationCurve& curve, const std::vector<double>& grid, const ResampleOptions& options, KeySequence& dense) {
+  const std::vector<double>& key_times = curve.track().times;
+  size_t key = options.tolerance_rad ? firstKeyFrom(curve, grid[0]) : key_times.size();
+  for (size_t k = 1; k < grid.size(); ++k) {
+    for (; key < key_times.size() && key_times[key] < grid[k]; ++key) {
+      const double t = options.float32_times ? static_cast<double>(static_cast<float>(key_times[key])) : key_times[key];
+      if (t > dense.times.back() && t < grid[k]) appendSample(curve, t, dense);
+    }
+    appendSample(curve, grid[k], dense);
+  }
+}
+
+// glTF plays each segment on the short path: a curve turning 180° or more between two keys
+// would be played the other way round, so such segments are split.
+auto tooWide(const RotationCurve& curve) {
+  return [&curve](double t0, double t1) { return turnsTooFar(curve, t0, t1); };
+}
+
+// A slerp chain without a tolerance, in one pass; only an interval that may turn too far takes
+// the general path.
+void sampleSlerpChain(const RotationCurve& curve, const std::vector<double>& grid, const ResampleOptions& options, KeySequence& dense,
+                      ResampleReport& report) {
+  const auto too_wide = tooWide(curve);
+  SlerpChain chain(curve.track().times, curve.keys(), &curve.signReport().wide_segments);
+  chain.at(grid[0]);
+  // Whether the last key appended has the keys' own sign, as the chain's samples have. Then a
+  // sample the chain reaches turning less than 179° (mayTurn() false: its bound is an upper
+  // bound) is less than 90° from it on the unit sphere of quaternions, their dot product
+  // positive: matchSign would keep it, so it is appended as it is. A split may have left its
+  // last key negated (a piece it could not split below 179°).
+  bool keys_sign = true;
+  for (size_t k = 1; k < grid.size(); ++k) {
+    const Quat q = chain.at(grid[k]);
+    const bool may_turn = chain.mayTurn(kMaxSlerpSegmentRad);
+    if (may_turn && too_wide(grid[k - 1], grid[k])) {
+      ++report.segments_split;
+      appendSplit(curve, grid[k - 1], grid[k], dense, 0, options.float32_times, too_wide);
+      keys_sign = false;
+    } else if (!may_turn && keys_sign) {
+      dense.times.push_back(grid[k]);
+      dense.values.push_back(q);
+    } else {
+      appendKey(grid[k], q, dense);
+      keys_sign = dense.values.back() == q;
+    }
+  }
+}
+
+// Any other curve without a tolerance, in one pass too: the turn bounds of the segments each
+// interval overlaps (a bound for any curve, and where turnsTooFar starts for those that are
+// not chains of arcs) and the sample, from one walk over the keys; only an interval the bound
+// does not clear asks turnsTooFar.
+void sampleCurve(const RotationCurve& curve, const std::vector<double>& grid, const ResampleOptions& options, KeySequence& dense,
+                 ResampleReport& report) {
+  const auto too_wide = tooWide(curve);
+  const std::vector<double>& keys = curve.track().times;
+  GridWalk walk(keys);
+  SegmentPosition previous = walk.position(grid[0]);
+  for (size_t k = 1; k < grid.size(); ++k) {
+    const double t = grid[k];
+    // Grids often fall on keys: a time on an inner key after the last position, with no other
+    // key within its snap before it, is that key's position and samples it, as the walk would
+    // find.
+    size_t j = previous.segment + 1;
+    while (j + 1 < keys.size() && keys[j] < t) ++j;
+    platform::prefetchAfter(curve.keys(), j);
+    const bool on_key = j + 1 < keys.size() && keys[j] == t && keys[j - 1] < t - keySnapSeconds(t);
+    const SegmentPosition p = on_key ? SegmentPosition{j, 0.0} : walk.position(t);
+    const bool wide = !narrowTurnsLess(curve, previous, p) && segmentTurnBounds(curve, previous, p) >= kMaxSlerpSegmentRad && too_wide(grid[k - 1], t);
+    previous = p;
+    if (wide) {
+      ++report.segments_split;
+      appendSplit(curve, grid[k - 1], t, dense, 0, options.float32_times, too_wide);
+      continue;
+    }
+    const SegmentPosition sample = on_key ? p : walk.samplePosition(t, p);
+    appendKey(t, curve.atSegment(sample.segment, sample.u), dense);
+  }
+}
+
+// Any curve refined to a tolerance: the same walk, and every interval's chord checked at its
+// check points; an interval whose chord strays, or that turns too far, is split. The points of
+// the intervals accepted are kept (`accepted`), with the largest allowance between them.
+class ToleranceRefinement {
+ public:
+  ToleranceRefinement(const RotationCurve& curve, const ResampleOptions& options, CheckPlacement placement, AcceptedChecks& accepted)
+      : curve_(curve),
+        options_(options),
+        placement_(placement),
+        limit_(chordSquaredFromAngle(*options.tolerance_rad * kToleranceMargin)),
+        accepted_(accepted) {}
+
+  void sample(const std::vector<double>& grid, KeySequence& dense, ResampleReport& report) {
+    const auto too_far = [this](double t0, double t1) {
+      bool wide;
+      return needsSplit(t0, curve_.locate(t0), t1, curve_.locate(t1), &wide);
+    };
+    GridWalk walk(curve_.track().times);
+    SegmentPosition previous = walk.position(grid[0]);
+    std::optional<ChainIntervals> chain;
+    if (isSlerpChain(curve_)) chain.emplace(curve_, limit_, placement_.unchecked_arc_squared);
+    bool previous_stale = false;  // after an interval ChainIntervals accepted
+    for (size_t k = 1; k < grid.size(); ++k) {
+      // The start is where the last interval ended, as needsSplit() would take it.
+      if (chain && end_time_ == grid[k - 1]) {
+        const size_t next = chain->acceptRun(grid, k, &end_value_, accepted_.times, accepted_.values, accepted_.intervals, dense);
+        if (next > k) {
+          end_time_ = grid[next - 1];
+          previous_stale = true;
+          k = next;
+          if (k == grid.size()) break;
+        }
+      }
+      if (previous_stale) previous = walk.position(grid[k - 1]);
+      previous_stale = false;
+      const SegmentPosition p = walk.position(grid[k]);
+      bool wide;
+      const bool split = needsSplit(grid[k - 1], previous, grid[k], p, &wide);
+      if (wide) ++report.segments_split;
+      previous = p;
+      if (!split) {
+        // What appendSplit does once too_far says no, without asking again; needsSplit() found
+        // the curve at grid[k] already, unless the sample snaps to a key.
+        const SegmentPosition sample = walk.samplePosition(grid[k], p);
+        const bool found = end_time_ == grid[k] && sample.segment == p.segment && sample.u == p.u;
+        appendKey(grid[k], found ? end_value_ : curve_.atSegment(sample.segment, sample.u), dense);
+      } else {
+        appendSplit(curve_, grid[k - 1], grid[k], dense, 0, options_.float32_times, too_far);
+      }
+    }
+  }
+
+  // The largest allowance between check points of the intervals accepted.
+  double excess() const { return excess_; }
+
+ private:
+  // Whether (t0, t1) must be split because the curve turns too far within it (then *wide) or
+  // the chord strays from the curve at a check point; if not, its points are kept. Check
+  // points come first: on a slerp chain they bound the turn too.
+  bool needsSplit(double t0, SegmentPosition p0, double t1, SegmentPosition p1, bool* wide) {
+    const Quat start = t0 == end_time_ ? end_value_ : curve_.atSegment(p0.segment, p0.u);
+    end_time_ = t1;
+    end_value_ = curve_.atSegment(p1.segment, p1.u);
+    const size_t begin = accepted_.times.size();
+    double interval_excess;
+    const double turn = checkPoints(curve_, t0, p0, start, t1, p1, end_value_, placement_.unchecked_arc_squared, placement_.slack,
+                                    &interval_excess, accepted_.times, accepted_.values);
+    *wide = turn >= kMaxSlerpSegmentRad && segmentTurnBounds(curve_, p0, p1) >= kMaxSlerpSegmentRad && turnsTooFar(curve_, t0, t1);
+    if (!*wide && interval_excess <= placement_.slack) {
+      const Chord chord(start, end_value_, t0, t1);
+      size_t c = begin;
+      while (c < accepted_.times.size() && chordSquared(chord.at(accepted_.times[c]), accepted_.values[c]) <= limit_) ++c;
+      if (c == accepted_.times.size()) {
+        accepted_.intervals.push_back({t0, t1, begin});
+        excess_ = std::max(excess_, interval_excess);
+        return false;
+      }
+    }
+    accepted_.times.resize(begin);
+    accepted_.values.resize(begin);
+    return true;
+  }
+
+  const RotationCurve& curve_;
+  const ResampleOptions& options_;
+  const CheckPlacement placement_;
+  const double limit_;  // the chord squared of the tolerance's margin
+  AcceptedChecks& accepted_;
+  // The curve at the end of the last interval needsSplit() was asked about, where the next one
+  // mostly starts.
+  double end_time_ = std::numeric_limits<double>::quiet_NaN();
+  Quat end_value_;
+  double excess_ = 0;
+};
+
+// The check points of every interval of `dense`, as CheckPoints: the accepted intervals' own
+// (usually all of them, in order), the others' placed again. *excess grows to the largest
+// allowance of the intervals placed here.
+CheckPoints gatherCheckPoints(const RotationCurve& curve, const KeySequence& dense, AcceptedChecks&& accepted, CheckPlacement placement,
+                              double* excess) {
+  CheckPoints checks;
+  bool all_accepted = accepted.intervals.size() + 1 == dense.times.size();
+  for (size_t k = 0; all_accepted && k < accepted.intervals.size(); ++k) {
+    all_accepted = accepted.intervals[k].t0 == dense.times[k] && accepted.intervals[k].t1 == dense.times[k + 1];
+  }
+  if (all_accepted) {
+    checks.begin.reserve(accepted.intervals.size() + 1);
+    for (const auto& interval : accepted.intervals) checks.begin.push_back(interval.begin);
+    checks.begin.push_back(accepted.times.size());
+    checks.times = std::move(accepted.times);
+    checks.values = std::move(accepted.values);
+    return checks;
+  }
+  // Where a split interval was refined, most points are still the accepted ones.
+  checks.begin.reserve(dense.times.size());
+  checks.times.reserve(accepted.times.size());
+  checks.values.reserve(accepted.values.size());
+  size_t next_accepted = 0;
+  for (size_t k = 0; k < dense.times.size(); ++k) {
+    checks.begin.push_back(checks.times.size());
+    if (k + 1 == dense.times.size()) break;
+    if (next_accepted < accepted.intervals.size() && accepted.intervals[next_accepted].t0 == dense.times[k] &&
+        accepted.intervals[next_accepted].t1 == dense.times[k + 1]) {
+      const size_t begin = accepted.intervals[next_accepted].begin;
+      const size_t end = ++next_accepted < accepted.intervals.size() ? accepted.intervals[next_accepted].begin : accepted.times.size();
+      checks.times.insert(checks.times.end(), accepted.times.begin() + static_cast<std::ptrdiff_t>(begin), accepted.times.begin() + static_cast<std::ptrdiff_t>(end));
+      checks.values.insert(checks.values.end(), accepted.values.begin() + static_cast<std::ptrdiff_t>(begin), accepted.values.begin() + static_cast<std::ptrdiff_t>(end));
+      continue;
+    }
+    const double t0 = dense.times[k], t1 = dense.times[k + 1];
+    const SegmentPosition p0 = curve.locate(t0), p1 = curve.locate(t1);
+    double interval_excess;
+    checkPoints(curve, t0, p0, curve.atSegment(p0.segment, p0.u), t1, p1, curve.atSegment(p1.segment, p1.u), placement.unchecked_arc_squared,
+                placement.slack, &interval_excess, checks.times, checks.values);
+    *excess = std::max(*excess, interval_excess);
+  }
+  return checks;
+}
+
+// The dense step keys to keep: a key within tolerance of the last kept one changes nothing
+// worth a key.
+std::vector<size_t> keptStepKeys(const KeySequence& dense, double tolerance_rad) {
+  std::vector<size_t> kept;
+  for (size_t k = 0; k < dense.times.size(); ++k) {
+    if (k == 0 || k + 1 == dense.times.size() || angularDistance(dense.values[k], dense.values[kept.back()]) > tolerance_rad) {
+      kept.push_back(k);
+    }
+  }
+  return kept;
+}
+
 // `rotations`: the track's (its own are not read).
 // `continuous_signs`: see resampleTrack.
 ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations, const std::vector<double>& grid, const ResampleOptions& options,
@@ -531,24 +796,9 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   reportSigns(track, curve, options.method, report);
 
   const bool step = curve.interpolation() == Interpolation::kStep;
-  // checkPoints' pieces with a chord squared up to this get no middle check point: with a
-  // tolerance, their ends bound them.
-  const double unchecked_arc = options.tolerance_rad ? longestArcWithoutMiddleCheck(*options.tolerance_rad) : -1;
-  const double unchecked_arc_squared = unchecked_arc < 0 ? -1 : unchecked_arc * unchecked_arc;
-  // How much farther than at its check points a chord may stray between them (curveCheckPoints,
-  // an R⁴ distance): with a tolerance, from kToleranceMargin to kBetweenChecksEnd of it;
-  // measuring only, kMeasureSlackRad.
-  const double slack = options.tolerance_rad ? std::sqrt(chordSquaredFromAngle(*options.tolerance_rad * kBetweenChecksEnd)) -
-                                                   std::sqrt(chordSquaredFromAngle(*options.tolerance_rad * kToleranceMargin))
-                                             : std::sqrt(chordSquaredFromAngle(kMeasureSlackRad));
-  double excess = 0;  // the largest of the accepted and measured intervals'
-  // The check points of the intervals the tolerance refinement accepted, in order: these
-  // intervals are output segments, and the measurement below needs the same points again.
-  struct Accepted {
-    std::vector<AcceptedInterval> intervals;
-    std::vector<double> times;
-    std::vector<Quat> values;
-  } accepted;
+  const CheckPlacement placement = checkPlacement(options);
+  double excess = 0;  // the largest allowance between check points, accepted or measured
+  AcceptedChecks accepted;
   // A grid key each, and room for the keys of split intervals: growing would copy them all.
   const size_t dense_capacity = grid.size() + grid.size() / 16;
   if (options.tolerance_rad && !step) {
@@ -559,194 +809,31 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     accepted.values.reserve(expected);
     accepted.intervals.reserve(dense_capacity);
   }
+
+  // Sample.
   KeySequence dense;
   dense.times.reserve(dense_capacity);
   dense.values.reserve(dense_capacity);
   dense.times.push_back(grid[0]);
   dense.values.push_back(sampleGrid(curve, grid[0]));
   if (step) {
-    // With a tolerance, every input key inside the grid is a key too: a step curve changes only
-    // there, and a grid alone would hold each old value until the next grid time.
-    const std::vector<double>& key_times = curve.track().times;
-    size_t key = options.tolerance_rad ? firstKeyFrom(curve, grid[0]) : key_times.size();
-    for (size_t k = 1; k < grid.size(); ++k) {
-      for (; key < key_times.size() && key_times[key] < grid[k]; ++key) {
-        const double t = options.float32_times ? static_cast<double>(static_cast<float>(key_times[key])) : key_times[key];
-        if (t > dense.times.back() && t < grid[k]) appendSample(curve, t, dense);
-      }
-      appendSample(curve, grid[k], dense);
-    }
+    sampleStepKeys(curve, grid, options, dense);
+  } else if (!options.tolerance_rad && isSlerpChain(curve)) {
+    sampleSlerpChain(curve, grid, options, dense, report);
+  } else if (!options.tolerance_rad) {
+    sampleCurve(curve, grid, options, dense, report);
   } else {
-    // glTF plays each segment on the short path: a curve turning 180° or more between two
-    // keys would be played the other way round, so such segments are split; with a tolerance,
-    // so are segments whose chord strays from the curve at a check point.
-    const auto too_wide = [&](double t0, double t1) { return turnsTooFar(curve, t0, t1); };
-    const double limit = options.tolerance_rad ? chordSquaredFromAngle(*options.tolerance_rad * kToleranceMargin) : 0;
-    // The curve at the end of the last interval needs_split() was asked about, where the next
-    // one mostly starts.
-    double end_time = std::numeric_limits<double>::quiet_NaN();
-    Quat end_value;
-    // With a tolerance: whether (t0, t1) must be split because the curve turns too far within it
-    // (then *wide) or the chord strays from the curve at a check point; if not, its points are
-    // kept. Check points come first: on a slerp chain they bound the turn too.
-    const auto needs_split = [&](double t0, SegmentPosition p0, double t1, SegmentPosition p1, bool* wide) {
-      const Quat start = t0 == end_time ? end_value : curve.atSegment(p0.segment, p0.u);
-      end_time = t1;
-      end_value = curve.atSegment(p1.segment, p1.u);
-      const size_t begin = accepted.times.size();
-      double interval_excess;
-      const double turn = checkPoints(curve, t0, p0, start, t1, p1, end_value, unchecked_arc_squared, slack, &interval_excess, accepted.times, accepted.values);
-      *wide = turn >= kMaxSlerpSegmentRad && segmentTurnBounds(curve, p0, p1) >= kMaxSlerpSegmentRad && too_wide(t0, t1);
-      if (!*wide && interval_excess <= slack) {
-        const Chord chord(start, end_value, t0, t1);
-        size_t c = begin;
-        while (c < accepted.times.size() && chordSquared(chord.at(accepted.times[c]), accepted.values[c]) <= limit) ++c;
-        if (c == accepted.times.size()) {
-          accepted.intervals.push_back({t0, t1, begin});
-          excess = std::max(excess, interval_excess);
-          return false;
-        }
-      }
-      accepted.times.resize(begin);
-      accepted.values.resize(begin);
-      return true;
-    };
-    const auto too_far = [&](double t0, double t1) {
-      bool wide;
-      return needs_split(t0, curve.locate(t0), t1, curve.locate(t1), &wide);
-    };
-    if (!options.tolerance_rad && isSlerpChain(curve)) {
-      // The common case in one pass; only an interval that may turn too far takes the
-      // general path.
-      SlerpChain chain(curve.track().times, curve.keys(), &curve.signReport().wide_segments);
-      chain.at(grid[0]);
-      // Whether the last key appended has the keys' own sign, as the chain's samples have.
-      // Then a sample the chain reaches turning less than 179° (mayTurn() false: its bound
-      // is an upper bound) is less than 90° from it on the unit sphere of quaternions, their
-      // dot product positive: matchSign would keep it, so it is appended as it is. A split
-      // may have left its last key negated (a piece it could not split below 179°).
-      bool keys_sign = true;
-      for (size_t k = 1; k < grid.size(); ++k) {
-        const Quat q = chain.at(grid[k]);
-        const bool may_turn = chain.mayTurn(kMaxSlerpSegmentRad);
-        if (may_turn && too_wide(grid[k - 1], grid[k])) {
-          ++report.segments_split;
-          appendSplit(curve, grid[k - 1], grid[k], dense, 0, options.float32_times, too_wide);
-          keys_sign = false;
-        } else if (!may_turn && keys_sign) {
-          dense.times.push_back(grid[k]);
-          dense.values.push_back(q);
-        } else {
-          appendKey(grid[k], q, dense);
-          keys_sign = dense.values.back() == q;
-        }
-      }
-    } else if (!options.tolerance_rad) {
-      // Every other curve in one pass too: the turn bounds of the segments each interval
-      // overlaps (a bound for any curve, and where turnsTooFar starts for those that are not
-      // chains of arcs) and the sample, from one walk over the keys; only an interval the
-      // bound does not clear asks turnsTooFar.
-      const std::vector<double>& keys = curve.track().times;
-      GridWalk walk(keys);
-      SegmentPosition previous = walk.position(grid[0]);
-      for (size_t k = 1; k < grid.size(); ++k) {
-        const double t = grid[k];
-        // Grids often fall on keys: a time on an inner key after the last position, with no
-        // other key within its snap before it, is that key's position and samples it, as the
-        // walk would find.
-        size_t j = previous.segment + 1;
-        while (j + 1 < keys.size() && keys[j] < t) ++j;
-        platform::prefetchAfter(curve.keys(), j);
-        const bool on_key = j + 1 < keys.size() && keys[j] == t && keys[j - 1] < t - keySnapSeconds(t);
-        const SegmentPosition p = on_key ? SegmentPosition{j, 0.0} : walk.position(t);
-        const bool wide = !narrowTurnsLess(curve, previous, p) && segmentTurnBounds(curve, previous, p) >= kMaxSlerpSegmentRad && too_wide(grid[k - 1], t);
-        previous = p;
-        if (wide) {
-          ++report.segments_split;
-          appendSplit(curve, grid[k - 1], t, dense, 0, options.float32_times, too_wide);
-          continue;
-        }
-        const SegmentPosition sample = on_key ? p : walk.samplePosition(t, p);
-        appendKey(t, curve.atSegment(sample.segment, sample.u), dense);
-      }
-    } else {
-      // With a tolerance the same walk, and every chord is checked too.
-      GridWalk walk(curve.track().times);
-      SegmentPosition previous = walk.position(grid[0]);
-      std::optional<ChainIntervals> chain;
-      if (isSlerpChain(curve)) chain.emplace(curve, limit, unchecked_arc_squared);
-      bool previous_stale = false;  // after an interval ChainIntervals accepted
-      for (size_t k = 1; k < grid.size(); ++k) {
-        // The start is where the last interval ended, as needs_split() would take it.
-        if (chain && end_time == grid[k - 1]) {
-          const size_t next = chain->acceptRun(grid, k, &end_value, accepted.times, accepted.values, accepted.intervals, dense);
-          if (next > k) {
-            end_time = grid[next - 1];
-            previous_stale = true;
-            k = next;
-            if (k == grid.size()) break;
-          }
-        }
-        if (previous_stale) previous = walk.position(grid[k - 1]);
-        previous_stale = false;
-        const SegmentPosition p = walk.position(grid[k]);
-        bool wide;
-        const bool split = needs_split(grid[k - 1], previous, grid[k], p, &wide);
-        if (wide) ++report.segments_split;
-        previous = p;
-        if (!split) {
-          // What appendSplit does once too_far says no, without asking again; needs_split()
-          // found the curve at grid[k] already, unless the sample snaps to a key.
-          const SegmentPosition sample = walk.samplePosition(grid[k], p);
-          const bool found = end_time == grid[k] && sample.segment == p.segment && sample.u == p.u;
-          appendKey(grid[k], found ? end_value : curve.atSegment(sample.segment, sample.u), dense);
-        } else {
-          appendSplit(curve, grid[k - 1], grid[k], dense, 0, options.float32_times, too_far);
-        }
-      }
-    }
+    ToleranceRefinement refinement(curve, options, placement, accepted);
+    refinement.sample(grid, dense, report);
+    excess = refinement.excess();
   }
 
+  // Gather the check points.
   const bool measuring = options.measure || options.tolerance_rad.has_value();
   CheckPoints checks;
-  // Usually the refinement accepted every interval, in order: then its points are the checks.
-  bool all_accepted = measuring && accepted.intervals.size() + 1 == dense.times.size();
-  for (size_t k = 0; all_accepted && k < accepted.intervals.size(); ++k) {
-    all_accepted = accepted.intervals[k].t0 == dense.times[k] && accepted.intervals[k].t1 == dense.times[k + 1];
-  }
-  if (all_accepted) {
-    checks.begin.reserve(accepted.intervals.size() + 1);
-    for (const auto& interval : accepted.intervals) checks.begin.push_back(interval.begin);
-    checks.begin.push_back(accepted.times.size());
-    checks.times = std::move(accepted.times);
-    checks.values = std::move(accepted.values);
-  }
-  if (measuring && !all_accepted) {
-    // Where a split interval was refined, most points are still the accepted ones.
-    checks.begin.reserve(dense.times.size());
-    checks.times.reserve(accepted.times.size());
-    checks.values.reserve(accepted.values.size());
-  }
-  size_t next_accepted = 0;
-  for (size_t k = 0; measuring && !all_accepted && k < dense.times.size(); ++k) {
-    checks.begin.push_back(checks.times.size());
-    if (k + 1 == dense.times.size()) break;
-    if (next_accepted < accepted.intervals.size() && accepted.intervals[next_accepted].t0 == dense.times[k] &&
-        accepted.intervals[next_accepted].t1 == dense.times[k + 1]) {
-      const size_t begin = accepted.intervals[next_accepted].begin;
-      const size_t end = ++next_accepted < accepted.intervals.size() ? accepted.intervals[next_accepted].begin : accepted.times.size();
-      checks.times.insert(checks.times.end(), accepted.times.begin() + static_cast<std::ptrdiff_t>(begin), accepted.times.begin() + static_cast<std::ptrdiff_t>(end));
-      checks.values.insert(checks.values.end(), accepted.values.begin() + static_cast<std::ptrdiff_t>(begin), accepted.values.begin() + static_cast<std::ptrdiff_t>(end));
-      continue;
-    }
-    const double t0 = dense.times[k], t1 = dense.times[k + 1];
-    const SegmentPosition p0 = curve.locate(t0), p1 = curve.locate(t1);
-    double interval_excess;
-    checkPoints(curve, t0, p0, curve.atSegment(p0.segment, p0.u), t1, p1, curve.atSegment(p1.segment, p1.u), unchecked_arc_squared, slack,
-                &interval_excess, checks.times, checks.values);
-    excess = std::max(excess, interval_excess);
-  }
+  if (measuring) checks = gatherCheckPoints(curve, dense, std::move(accepted), placement, &excess);
 
+  // Reduce.
   double sum_squared_error = 0;
   size_t points_measured = 0;
   bool measured = false;  // by the reduction
@@ -755,13 +842,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   if (options.tolerance_rad) {
     std::vector<size_t> kept;
     if (step) {
-      // Holds: a key within tolerance of the last kept one changes nothing worth a key.
-      for (size_t k = 0; k < dense.times.size(); ++k) {
-        if (k == 0 || k + 1 == dense.times.size() ||
-            angularDistance(dense.values[k], dense.values[kept.back()]) > *options.tolerance_rad) {
-          kept.push_back(k);
-        }
-      }
+      kept = keptStepKeys(dense, *options.tolerance_rad);
     } else {
       Reduction reduction = reduceKeys(dense, checks, *options.tolerance_rad * kToleranceMargin, options.measure);
       kept = std::move(reduction.kept);
@@ -781,7 +862,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     }
   }
 
-  // What a glTF player will show, measured against the intended curve at every dense key and
+  // Measure: what a glTF player will show, against the intended curve at every dense key and
   // every check point.
   Track result = resampledShape(track, options.method);  // step or slerp, as `step` says
   result.times = std::move(keys.times);
