@@ -34,6 +34,41 @@ std::string animationKey(const Track& t) {
   return t.source_animation >= 0 ? "#" + std::to_string(t.source_animation) : "name:" + t.animation;
 }
 
+// The grid of each animation (by animationKey): explicit_times, or every 1/fps from the first
+// key of any of its channels through the last; names[key] says "the clip" or "animation X" for
+// messages. Errors: kUnmet for a grid of more than kMaxGridTimes times.
+Result<std::map<std::string, std::vector<double>>> animationGrids(const LoadedInput& input, double fps, const std::vector<double>& explicit_times,
+                                                                  std::map<std::string, std::string>* names) {
+  std::map<std::string, std::pair<double, double>> spans;
+  const bool deferred = input.format == io::Format::kGltf || input.format == io::Format::kGlb;
+  for (size_t n = 0; n < input.clip.tracks.size(); ++n) {
+    const Track& t = input.clip.tracks[n];
+    names->emplace(animationKey(t), t.animation.empty() ? std::string("the clip") : "animation \"" + t.animation + "\"");
+    const std::pair<double, double> span = deferred ? input.time_spans[n] : std::make_pair(t.times.front(), t.times.back());
+    auto [it, inserted] = spans.emplace(animationKey(t), span);
+    if (!inserted) {
+      it->second.first = std::min(it->second.first, span.first);
+      it->second.second = std::max(it->second.second, span.second);
+    }
+  }
+  std::map<std::string, std::vector<double>> grids;
+  for (const auto& [key, span] : spans) {
+    const double size = explicit_times.empty() ? uniformGridSize(span.first, span.second, fps) : 0;
+    if (size > kMaxGridTimes) {
+      return Status{Code::kUnmet, "", (*names)[key] + " from " + formatNumberShort(span.first) + " to " + formatNumberShort(span.second) + " s at " +
+                                          formatNumberShort(fps) + " fps is " + formatNumberShort(size) + " times, more than the " +
+                                          std::to_string(static_cast<size_t>(kMaxGridTimes)) + " rotkey samples (lower --fps)"};
+    }
+    grids[key] = explicit_times.empty() ? uniformGrid(span.first, span.second, fps) : explicit_times;
+  }
+  return grids;
+}
+
+// A channel in messages: "\"Hips\" rotation", or "node 3 rotation" for an unnamed node.
+std::string channelName(const Track& track) {
+  return (track.target.empty() ? "node " + std::to_string(track.node) : "\"" + track.target + "\"") + " " + pathName(track.path);
+}
+
 }  // namespace
 
 void setupResample(CLI::App& app, ResampleOptions& options) {
@@ -104,30 +139,11 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
   if (!options.report.empty()) addWrites(writes, options.report, io::Format::kJson, false, "--report", nullptr);
   if (Status aliased = io::checkNothingWrittenIsRead(reads, writes); !aliased.ok()) return reportError("", aliased);
 
-  std::map<std::string, std::pair<double, double>> spans;
-  std::map<std::string, std::string> names;  // for messages
   const bool deferred = input.format == io::Format::kGltf || input.format == io::Format::kGlb;
-  for (size_t n = 0; n < input.clip.tracks.size(); ++n) {
-    const Track& t = input.clip.tracks[n];
-    names.emplace(animationKey(t), t.animation.empty() ? std::string("the clip") : "animation \"" + t.animation + "\"");
-    const std::pair<double, double> span = deferred ? input.time_spans[n] : std::make_pair(t.times.front(), t.times.back());
-    auto [it, inserted] = spans.emplace(animationKey(t), span);
-    if (!inserted) {
-      it->second.first = std::min(it->second.first, span.first);
-      it->second.second = std::max(it->second.second, span.second);
-    }
-  }
-  std::map<std::string, std::vector<double>> grids;
-  for (const auto& [key, span] : spans) {
-    const double size = explicit_times.empty() ? uniformGridSize(span.first, span.second, options.fps) : 0;
-    if (size > kMaxGridTimes) {
-      return reportError(input_name, {Code::kUnmet, "", names[key] + " from " +
-                                                            formatNumberShort(span.first) + " to " + formatNumberShort(span.second) + " s at " +
-                                                            formatNumberShort(options.fps) + " fps is " + formatNumberShort(size) +
-                                                            " times, more than the " + std::to_string(static_cast<size_t>(kMaxGridTimes)) + " rotkey samples (lower --fps)"});
-    }
-    grids[key] = explicit_times.empty() ? uniformGrid(span.first, span.second, options.fps) : explicit_times;
-  }
+  std::map<std::string, std::string> names;  // for messages
+  Result<std::map<std::string, std::vector<double>>> made = animationGrids(input, options.fps, explicit_times, &names);
+  if (!made.ok()) return reportError(input_name, made.status());
+  std::map<std::string, std::vector<double>>& grids = made.value();
 
   rotkey::ResampleOptions resample_options;
   resample_options.method = method.value();
@@ -214,13 +230,10 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
     }
   }
 
-  const auto channel_name = [&](const Track& track) {
-    return (track.target.empty() ? "node " + std::to_string(track.node) : "\"" + track.target + "\"") + " " + pathName(track.path);
-  };
   // A tolerance the refinement could not meet fails the run, and nothing is written.
   for (size_t n = 0; n < tracks.size(); ++n) {
     if (results[n].report.unmet_error_rad > 0) {
-      return reportError(input_name, {Code::kUnmet, channel_name(tracks[n]),
+      return reportError(input_name, {Code::kUnmet, channelName(tracks[n]),
                                       "the tolerance of " + formatNumberShort(options.tolerance_deg) + " deg cannot be met: the error reaches " +
                                           formatNumberShort(results[n].report.unmet_error_rad * 180 / kPi) + " deg with keys " +
                                           formatNumberShort(kMinRefineSeconds * 1e6) + " us apart"});
@@ -231,14 +244,14 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
   for (size_t n = 0; n < tracks.size(); ++n) {
     const Track& track = tracks[n];
     ResampledTrack& resampled = results[n];
-    for (const std::string& warning : resampled.report.warnings) reportWarning(common, input_name, channel_name(track) + ": " + warning);
-    for (const std::string& note : resampled.report.notes) reportNote(common, input_name + ": " + channel_name(track) + ": " + note);
+    for (const std::string& warning : resampled.report.warnings) reportWarning(common, input_name, channelName(track) + ": " + warning);
+    for (const std::string& note : resampled.report.notes) reportNote(common, input_name + ": " + channelName(track) + ": " + note);
     if (kind == OutputKind::kGltf) {
       output.tracks.push_back(std::move(resampled.track));  // already sign-continuous quaternions
     } else {
       const RotationFormat format = choice.value().format.value_or(track.format);
       ExpressedTrack expressed = expressTrack(resampled.track, format, kind, 1e-6);
-      warnAboutGimbalLock(common, input_name, channel_name(track), expressed);
+      warnAboutGimbalLock(common, input_name, channelName(track), expressed);
       output.tracks.push_back(std::move(expressed.track));
     }
     reports.push_back({&track, std::move(resampled.report)});
