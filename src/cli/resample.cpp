@@ -69,6 +69,62 @@ std::string channelName(const Track& track) {
   return (track.target.empty() ? "node " + std::to_string(track.node) : "\"" + track.target + "\"") + " " + pathName(track.path);
 }
 
+// What every channel's work shares (resampleChannels).
+struct ChannelWork {
+  const io::GltfAsset* asset;  // where deferred keys are read from
+  bool deferred;               // glTF input: keys are read in the workers
+  const std::map<std::string, std::vector<double>>& grids;
+  const rotkey::ResampleOptions& options;
+  const std::map<std::string, io::SharedGltfTimes>& shared_times;  // glTF output: the grids in float32
+  WriteAhead* ahead;                  // the output written while the channels are done, or null
+  const std::vector<size_t>* order;   // its channel order, with `ahead`
+};
+
+// Resamples every track on its animation's grid in `threads` workers: reads its keys where
+// they are deferred, and for glTF output (`encoded` sized to the tracks) encodes them to
+// float32 and drops the doubles, into `ahead` where there is one. Each track's keys are
+// dropped once done, so input and output are not both held. Returns the first channel's
+// error, whatever the threads did; results[n] holds track n's report (and keys, for JSON).
+Status resampleChannels(const ChannelWork& work, size_t threads, std::vector<Track>& tracks, std::vector<ResampledTrack>& results,
+                        std::vector<io::GltfKeys>& encoded) {
+  std::vector<Status> read_errors(tracks.size(), Status::success());
+  std::vector<Status> encode_errors(tracks.size(), Status::success());
+  std::atomic<size_t> next{0};
+  auto worker_loop = [&]() {
+    for (size_t i = next++; i < tracks.size(); i = next++) {
+      // In the order the output is written in, where it is written while they are done.
+      const size_t n = work.ahead != nullptr ? (*work.order)[i] : i;
+      Track& track = tracks[n];
+      // Rotation keys are made sign-continuous as they are read, while they are in cache.
+      std::optional<SignReport> continuous_signs;
+      if (work.deferred) {
+        read_errors[n] = io::readDeferredKeys(*work.asset, track, &continuous_signs);
+        if (!read_errors[n].ok()) continue;
+      }
+      // Its rotations become the curve's keys; the rest of the track stays for what follows.
+      results[n] = resampleTrack(std::move(track), work.grids.at(animationKey(track)), work.options, std::move(continuous_signs));
+      if (!encoded.empty()) {
+        Result<io::GltfKeys> keys = io::encodeGltfKeys(results[n].track, &work.shared_times.at(animationKey(track)));
+        if (!keys.ok()) encode_errors[n] = keys.status();
+        else if (work.ahead != nullptr) work.ahead->put(n, results[n].track, std::move(keys).value());
+        else encoded[n] = std::move(keys).value();
+        results[n].track = emptyLike(results[n].track);  // its doubles are done with
+      }
+      track = emptyLike(track);  // the input's keys are done with: input and output are not both held
+    }
+  };
+  std::vector<std::thread> workers;
+  for (size_t t = 1; t < threads; ++t) workers.emplace_back(worker_loop);
+  worker_loop();
+  for (std::thread& worker : workers) worker.join();
+  for (const std::vector<Status>* errors : {&read_errors, &encode_errors}) {
+    for (const Status& error : *errors) {
+      if (!error.ok()) return error;
+    }
+  }
+  return Status::success();
+}
+
 }  // namespace
 
 void setupResample(CLI::App& app, ResampleOptions& options) {
@@ -164,11 +220,9 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
   // does not depend on the number of threads.
   std::vector<Track>& tracks = input.clip.tracks;
   std::vector<ResampledTrack> results(tracks.size());
-  std::vector<Status> read_errors(tracks.size(), Status::success());
   // glTF output: each channel is encoded to float32 where it is resampled, and its doubles
   // dropped, so that the output is never held in double precision all at once.
   std::vector<io::GltfKeys> encoded(kind == OutputKind::kGltf ? tracks.size() : 0);
-  std::vector<Status> encode_errors(tracks.size(), Status::success());
   // Each grid in float32 once: the channels that keep it exactly share it, and one accessor.
   std::map<std::string, io::SharedGltfTimes> shared_times;
   if (!encoded.empty()) {
@@ -194,41 +248,10 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
     plan = WriteAhead::plan(shapes, times, request);
     if (plan) ahead = WriteAhead::open(*plan, request);
   }
-  std::atomic<size_t> next{0};
-  auto work = [&]() {
-    for (size_t i = next++; i < tracks.size(); i = next++) {
-      // In the order the output is written in, where it is written while they are done.
-      const size_t n = ahead != nullptr ? plan->order[i] : i;
-      Track& track = tracks[n];
-      // Rotation keys are made sign-continuous as they are read, while they are in cache.
-      std::optional<SignReport> continuous_signs;
-      if (deferred) {
-        read_errors[n] = io::readDeferredKeys(*input.asset, track, &continuous_signs);
-        if (!read_errors[n].ok()) continue;
-      }
-      // Its rotations become the curve's keys; the rest of the track stays for what follows.
-      results[n] = resampleTrack(std::move(track), grids.at(animationKey(track)), resample_options, std::move(continuous_signs));
-      if (!encoded.empty()) {
-        Result<io::GltfKeys> keys = io::encodeGltfKeys(results[n].track, &shared_times.at(animationKey(track)));
-        if (!keys.ok()) encode_errors[n] = keys.status();
-        else if (ahead != nullptr) ahead->put(n, results[n].track, std::move(keys).value());
-        else encoded[n] = std::move(keys).value();
-        results[n].track = emptyLike(results[n].track);  // its doubles are done with
-      }
-      track = emptyLike(track);  // the input's keys are done with: input and output are not both held
-    }
-  };
   const size_t threads = std::min<size_t>(tracks.size(), options.threads > 0 ? static_cast<size_t>(options.threads)
                                                                               : std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> workers;
-  for (size_t t = 1; t < threads; ++t) workers.emplace_back(work);
-  work();
-  for (std::thread& worker : workers) worker.join();
-  for (const std::vector<Status>* errors : {&read_errors, &encode_errors}) {
-    for (const Status& error : *errors) {
-      if (!error.ok()) return reportError(input_name, error);  // the first channel's, whatever the threads did
-    }
-  }
+  const ChannelWork work{input.asset.get(), deferred, grids, resample_options, shared_times, ahead.get(), plan ? &plan->order : nullptr};
+  if (Status failed = resampleChannels(work, threads, tracks, results, encoded); !failed.ok()) return reportError(input_name, failed);
 
   // A tolerance the refinement could not meet fails the run, and nothing is written.
   for (size_t n = 0; n < tracks.size(); ++n) {
