@@ -454,6 +454,8 @@ Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options) {
     Result<GlbChunks> chunks = parseGlb(json_text);
     if (!chunks.ok()) return chunks.status();
     glb_json = std::string(chunks.value().json);
+    // The chunk is padded to 4 bytes with spaces (§4.4.3.1); some writers pad with NULs.
+    while (!glb_json.empty() && glb_json.back() == '\0') glb_json.pop_back();
     json_text = glb_json;
     has_bin = chunks.value().has_bin;
     bin_offset = static_cast<size_t>(chunks.value().bin.data() - reinterpret_cast<const char*>(bytes.data()));
@@ -464,6 +466,7 @@ Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options) {
   asset->folder = options.path == "-" || !input.has_parent_path() ? "." : input.parent_path().string();
 
   // Our own parse first: it keeps the document for writing back, and its errors have places.
+  if (Status nul = checkNoNulByte(json_text); !nul.ok()) return nul;
   if (Status depth = checkJsonDepth(json_text); !depth.ok()) return depth;
   try {
     asset->document = json::parse(json_text);

@@ -436,6 +436,7 @@ std::string trackKey(const Track& track) {
 }  // namespace
 
 Result<Clip> readKeyframesJson(const std::string& text, Warnings* warnings) {
+  if (Status nul = checkNoNulByte(text); !nul.ok()) return nul;
   if (Status depth = checkJsonDepth(text); !depth.ok()) return depth;
   json document;
   try {

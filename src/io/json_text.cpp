@@ -54,6 +54,12 @@ std::string pointerToken(const std::string& key) {
 
 }  // namespace
 
+Status checkNoNulByte(std::string_view text) {
+  const size_t at = text.find('\0');
+  if (at == std::string_view::npos) return Status::success();
+  return invalidInput(lineAndColumn(text, at), "not valid JSON: a NUL byte (JSON text holds none; a parser would stop reading here)");
+}
+
 Status checkUniqueKeys(std::string_view text) {
   struct Frame {
     bool object = false;
@@ -75,7 +81,10 @@ Status checkUniqueKeys(std::string_view text) {
       Frame& frame = frames.back();
       frame.expect_key = false;
       const std::string_view token = text.substr(begin, n + 1 - begin);
-      frame.key = escaped ? nlohmann::json::parse(token, nullptr, false).get<std::string>() : std::string(token.substr(1, token.size() - 2));
+      // The text parsed, so the token is a JSON string; if it somehow is not, its raw bytes
+      // still tell keys apart.
+      const nlohmann::json decoded = escaped ? nlohmann::json::parse(token, nullptr, false) : nlohmann::json();
+      frame.key = decoded.is_string() ? decoded.get<std::string>() : std::string(token.substr(1, token.size() - 2));
       auto [first, inserted] = frame.offsets.emplace(frame.key, begin);
       if (inserted) continue;
       std::string pointer;

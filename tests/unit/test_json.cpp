@@ -21,6 +21,16 @@ std::string oneTrack(const std::string& fields) {
   return R"({"version": 1, "tracks": [{"target": "J", )" + fields + "}]}";
 }
 
+TEST(JsonRead, ANulByteIsRefusedWhereverItIsAndNothingAfterItIsRead) {
+  // The fuzzer's input: "11 ", a NUL, and an object whose escaped key the duplicate-key check
+  // decoded with a throwing parse (nlohmann had read "11" and stopped at the NUL).
+  const std::string text("11 \0{\"a\\u0041\": 1, \"a\\q\": 2}", 27);
+  Result<Clip> clip = readKeyframesJson(text, nullptr);
+  ASSERT_FALSE(clip.ok());
+  EXPECT_EQ(clip.status().where, "line 1, column 4");
+  EXPECT_EQ(clip.status().message, "not valid JSON: a NUL byte (JSON text holds none; a parser would stop reading here)");
+}
+
 TEST(JsonRead, ReadsEveryRepresentationToTheSameRotation) {
   const Quat expected = aboutAxis(Vec3(0, 0, 1), 90 * kDeg);
   const std::vector<std::string> tracks = {

@@ -192,6 +192,10 @@ emit("gltf/not_an_object.gltf", "[]", GLTF, "/: not a glTF asset (the JSON is an
 emit("gltf/a_number.gltf", "42", GLTF, "/: not a glTF asset (the JSON is a number, not an object)")
 # A GLB is known by its bytes, whatever its name says.
 emit("gltf/glb_named_gltf.gltf", "glTF\x02\x00\x00\x00", GLTF, "GLB header: file has 8 bytes, a GLB header needs 12")
+# nlohmann's parser takes a NUL for the end of the text: what follows was never read (a fuzzer
+# found the duplicate-key check reading it, and throwing).
+emit("json/nul_byte.json", '{"version": 1, "tracks": []}\x00{"a\\u0041": 1, "a\\u0041": 2}', '{"version": 1, "tracks": []}',
+     "line 1, column 29: not valid JSON: a NUL byte (JSON text holds none; a parser would stop reading here)")
 emit("json/glb_named_json.json", "glTF\x02\x00\x00\x00", GOOD, "this is a GLB, not keyframe JSON: name it .glb or pass --from glb")
 emit("gltf/duplicate_key.gltf", GLTF[:-2] + ',\n "animations": []\n}', GLTF, "/animations: the key \"animations\" is given twice (line 56, column 2 and line 76, column 2): JSON keys must be unique")
 with open(os.path.join(HERE, "gltf", "twins", "buffer.bin"), "wb") as f:
