@@ -25,8 +25,9 @@ from gltf_oracle import Asset  # noqa: E402
 from generate import SIZES  # noqa: E402
 
 
-def run_once(command, work):
-    """(wall seconds, peak RSS bytes) of one run; raises if the command fails. GNU time's %M
+def run_once(command, work, allowed=(0,)):
+    """(wall seconds, peak RSS bytes, exit code) of one run; raises if the command exits with a
+    code not in `allowed`. GNU time's %M
     is the tool's own peak; wait4's would include this Python process, which the child is
     forked from (about 30 MB), and hide the small runs."""
     gnu_time = os.path.exists("/usr/bin/time")
@@ -43,10 +44,11 @@ def run_once(command, work):
     wall = time.perf_counter() - start
     err = process.stderr.read().decode(errors="replace")
     process.stderr.close()
-    if os.waitstatus_to_exitcode(status) != 0:
+    code = os.waitstatus_to_exitcode(status)
+    if code not in allowed:
         raise RuntimeError(f"{' '.join(command)} failed: {err.strip()}")
     peak_kb = int(open(peak_file).read().split()[-1]) if gnu_time else usage.ru_maxrss
-    return wall, peak_kb * 1024
+    return wall, peak_kb * 1024, code
 
 
 def max_error_rad(source_path, output_path):
@@ -131,16 +133,20 @@ def main():
             subprocess.run([sys.executable, os.path.join(HERE, "generate.py"), size, source], check=True)
         todo = list(cases(args.rotkey, args.work, size))
         walls, peaks = {c[0]: [] for c in todo}, {c[0]: [] for c in todo}
+        unmet = set()  # a tolerance rotkey could not meet (exit 3): timed, and said so
         for _ in range(args.runs):
             for label, command, _ in todo:
-                wall, peak = run_once(command, args.work)
+                allowed = (0, 3) if command[0] == args.rotkey and "--tolerance" in command else (0,)
+                wall, peak, code = run_once(command, args.work, allowed)
                 walls[label].append(wall)
                 peaks[label].append(peak)
+                if code == 3:
+                    unmet.add(label)
         base_wall = statistics.median(walls["rotkey slerp"])
         base_peak = statistics.median(peaks["rotkey slerp"])
         for label, _, output in todo:
             wall, peak = statistics.median(walls[label]), statistics.median(peaks[label])
-            error = f"{max_error_rad(source, output):.2e}" if output else ""
+            error = "unmet: exit 3" if label in unmet else f"{max_error_rad(source, output):.2e}" if output else ""
             print(f"{size:8} {label:26} {wall:8.3f} {peak / 2**20:8.1f} {channels * keys / wall / 1e6:8.1f} "
                   f"{wall / base_wall:13.2f} {peak / base_peak:12.2f} {error:>13}", flush=True)
 
