@@ -9,7 +9,7 @@ import sys
 import pytest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from rotkey_test_support import SOURCE_DIR, run, write_json  # noqa: E402
+from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, run, validate, write_json  # noqa: E402
 
 SAMPLE = os.path.join(SOURCE_DIR, "samples", "wave.json")
 GLB = os.path.join(SOURCE_DIR, "tests", "data", "gltf", "gltf-transform", "colored_cube_animated.glb")
@@ -38,6 +38,7 @@ def test_a_folder_as_output_is_exit_4_without_to_and_nothing_is_written(tmp_path
     (["convert", "missing.bvh", "-o", "x.bvh"], "rotkey reads BVH but does not write it (use json, gltf or glb)"),
     (["resample", SAMPLE, "--fps", "5", "--to", "bvh", "-o", "-"], "rotkey reads BVH but does not write it (use json, gltf or glb)"),
     (["batch", "convert", "--to", "bvh", "-o", "out", SAMPLE], "rotkey reads BVH but does not write it (use json, gltf or glb)"),
+    (["batch", "convert", "--to", "fbx", "-o", "out", SAMPLE], "--to fbx: unknown format (use json, gltf or glb)"),
 ])
 def test_an_output_its_name_or_format_cannot_hold_is_refused_before_reading(tmp_path, args, message):
     # missing.bvh does not exist: the refusal comes before any input is opened.
@@ -52,6 +53,7 @@ def test_a_matching_to_and_an_unknown_extension_are_fine(tmp_path):
         code, _, err = run("convert", SAMPLE, *args)
         assert code == 0, err
     assert files(tmp_path) == ["x.glb", "x.keys"]
+    assert_no_new_errors(validate(tmp_path / "x.glb")[str(tmp_path / "x.glb")])
 
 
 @pytest.mark.parametrize("args, message", [
@@ -95,6 +97,7 @@ def test_input_euler_keys_near_gimbal_lock_are_a_note_when_the_output_is_quatern
     assert (code, err) == (0, "")
     code, _, err = run("-v", "resample", source, "-o", tmp_path / "out.glb", "--fps", "4")
     assert code == 0
+    assert_no_new_errors(validate(tmp_path / "out.glb")[str(tmp_path / "out.glb")])
     assert f'rotkey: note: {source}: "J" rotation: an input key is 0.1 deg from gimbal lock in its Euler order\n' in err
     # Euler output keys near lock are what the user gets: a warning.
     code, _, err = run("resample", source, "-o", tmp_path / "out.json", "--fps", "4")
@@ -107,6 +110,7 @@ def test_degrees_without_a_unit_are_read_as_radians_with_a_warning(tmp_path):
     assert code == 0
     assert err == (f'rotkey: warning: {source}: /tracks/0: angles reach 89.9 with no "unit" and are read as radians; '
                    'if they are degrees, say "unit": "deg"\n')
+    assert_no_new_errors(validate(tmp_path / "out.glb")[str(tmp_path / "out.glb")])
     radians = write_json(tmp_path / "radians.json", {"version": 1, "tracks": [
         {"target": "J", "rotation": "euler", "order": "XYZ", "times": [0, 1], "values": [[0, 1.5, 0], [6.2, 0, 0]]}]})
     assert run("convert", radians, "-o", tmp_path / "out.glb")[2] == ""
@@ -122,6 +126,7 @@ def test_a_glb_is_known_by_its_bytes_whatever_its_name(tmp_path, name):
         assert json.loads(stdout)["format"] == "glb"
         code, _, err = run("resample", named, "-o", tmp_path / "out.glb", "--fps", "5")
         assert (code, err) == (0, "")
+        assert_no_new_errors(validate(tmp_path / "out.glb")[str(tmp_path / "out.glb")], validate(GLB)[GLB])
     else:
         assert (code, err) == (2, f"rotkey: error: {named}: this is a GLB, not keyframe JSON: name it .glb or pass --from glb\n")
 
@@ -155,3 +160,5 @@ def test_channels_json_cannot_hold_are_listed_by_inspect_and_named_when_left_out
                                   "/materials/0/pbrMetallicRoughness/baseColorFactor); glTF output keeps them\n")
     code, _, err = run("convert", source, "-o", tmp_path / "out.glb")
     assert (code, err) == (0, "")
+    # The pointer channel is kept as it was, and the asset stays valid.
+    assert_no_new_errors(validate(tmp_path / "out.glb")[str(tmp_path / "out.glb")], validate(source)[str(source)])

@@ -506,6 +506,7 @@ def test_a_smooth_curve_never_strays_further_than_reported_between_check_points(
     out, report_path = tmp_path / "out.glb", tmp_path / "report.json"
     code, _, err = run("resample", source, "-o", out, "--report", report_path, *options)
     assert code == 0, err
+    assert_no_new_errors(validate(out)[str(out)])
     asset, report = Asset(str(out)), json.load(open(report_path))["channels"]
     names = [n.get("name") for n in asset.doc["nodes"]]
     tracks = {t["target"]: t for t in clip["tracks"] if "rotation" in t}
