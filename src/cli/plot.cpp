@@ -85,8 +85,7 @@ std::string polyline(const std::vector<std::pair<double, double>>& points, const
 // plot writes SVG: an output named for another format (curves.png) or a folder is refused.
 Status svgOutputName(const std::string& path) {
   if (path == "-") return {};
-  std::error_code error;
-  if (path.back() == '/' || std::filesystem::is_directory(path, error)) return {Code::kOutputFailed, "", "cannot write " + path + ": is a directory"};
+  if (Status folder = io::refuseFolderOutput(path); !folder.ok()) return folder;
   std::string extension = std::filesystem::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (!extension.empty() && extension != ".svg") return {Code::kUsage, "", path + ": plot writes SVG; name the output .svg"};

@@ -46,11 +46,16 @@ Result<Format> resolveFormat(const std::string& path, const std::string& forced,
                        ".bvh, or " + option + ")"};
 }
 
-Result<Format> resolveOutputFormat(const std::string& path, const std::string& forced, const char* option) {
+Status refuseFolderOutput(const std::string& path) {
   std::error_code error;
   if (path != "-" && (path.back() == '/' || std::filesystem::is_directory(path, error))) {
     return Status{Code::kOutputFailed, "", "cannot write " + path + ": is a directory"};
   }
+  return Status::success();
+}
+
+Result<Format> resolveOutputFormat(const std::string& path, const std::string& forced, const char* option) {
+  if (Status folder = refuseFolderOutput(path); !folder.ok()) return folder;
   Result<Format> format = resolveFormat(path, forced, option);
   if (!format.ok()) return format;
   if (format.value() == Format::kBvh) return Status{Code::kUsage, "", "rotkey reads BVH but does not write it (use json, gltf or glb)"};

@@ -19,6 +19,10 @@ const char* formatName(Format format);
 Result<Format> resolveFormat(const std::string& path, const std::string& forced,
                              const char* option);
 
+// Refuses an output path that is a folder (or ends in '/'): kOutputFailed, "cannot write P: is
+// a directory". Standard output ("-") passes. Cost: one stat.
+Status refuseFolderOutput(const std::string& path);
+
 // The format to write `path` in, as resolveFormat finds it, refusing what cannot be written
 // before anything is read: a path that is a folder (kOutputFailed), BVH (rotkey reads it only),
 // and a `forced` format that the path's own extension contradicts (--to glb -o x.gltf); both
