@@ -91,6 +91,7 @@ add_library(rotkey_io STATIC
   src/io/gltf_references.cpp
   src/io/gltf_read.cpp
   src/io/gltf_keys.cpp
+  src/io/gltf_stream_writer.cpp
   src/io/gltf_write.cpp
   src/io/gltf_external_files.cpp
   src/io/bvh_read.cpp
@@ -107,7 +108,6 @@ add_library(rotkey_cli STATIC
   src/cli/output.cpp
   src/cli/into.cpp
   src/cli/resample.cpp
-  src/cli/write_ahead.cpp
   src/cli/report.cpp
   src/cli/number_list.cpp
   src/cli/text.cpp

@@ -4,6 +4,7 @@
 // grids are capped small to keep each run fast (the CLI refuses grids above kMaxGridTimes).
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "rotkey/io/json.hpp"
@@ -16,8 +17,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   rotkey::Warnings warnings;
   rotkey::Result<rotkey::Clip> clip = rotkey::io::readKeyframesJson(text, &warnings);
   if (!clip.ok()) return 0;
-  static const rotkey::Method kMethods[] = {rotkey::Method::kOwn, rotkey::Method::kStep, rotkey::Method::kSlerp, rotkey::Method::kNlerp,
-                                            rotkey::Method::kBezier, rotkey::Method::kSquad, rotkey::Method::kSource};
+  using rotkey::Interpolation;
+  static const std::optional<Interpolation> kMethods[] = {std::nullopt,          Interpolation::kStep,   Interpolation::kSlerp, Interpolation::kNlerp,
+                                                          Interpolation::kBezier, Interpolation::kSquad, Interpolation::kLinear};
   rotkey::ResampleOptions options;
   options.method = kMethods[choice % 7];
   if (choice & 0x10) options.tolerance_rad = 0.01;

@@ -17,10 +17,10 @@ add_executable(rotkey_unit_tests
   unit/test_resample.cpp
   unit/test_shared_bytes.cpp
   unit/test_pending_outputs.cpp
-  unit/test_write_ahead.cpp
+  unit/test_gltf_stream_writer.cpp
   unit/test_utf8.cpp
 )
-# For the headers inside src/ ("cli/write_ahead.hpp", "io/utf8.hpp").
+# For the headers inside src/ ("cli/output.hpp", "io/utf8.hpp").
 target_include_directories(rotkey_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotkey_unit_tests PRIVATE rotkey_cli GTest::gtest_main)
 target_compile_definitions(rotkey_unit_tests PRIVATE ROTKEY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -24,10 +24,6 @@ std::vector<double> uniformGrid(double first, double last, double fps);
 constexpr double kMaxGridTimes = double(size_t(1) << 26);
 double uniformGridSize(double first, double last, double fps);
 
-// How to fill between the input keys. kOwn: what the track itself means (its interpolation);
-// kSource: linear in the track's own representation (per-angle for Euler keys).
-enum class Method { kOwn, kStep, kSlerp, kNlerp, kBezier, kSquad, kSource };
-
 // Where refinement stops halving an interval: a tolerance that needs keys closer than this
 // is not met (ResampleReport::unmet_error_rad).
 constexpr double kMinRefineSeconds = 1e-5;
@@ -37,7 +33,9 @@ constexpr double kMinRefineSeconds = 1e-5;
 constexpr double kMeasureSlackRad = 2e-5;
 
 struct ResampleOptions {
-  Method method = Method::kOwn;
+  // How to fill between the input keys (kLinear: in the track's own representation, per-angle
+  // for Euler keys); none: what the track itself means, its own interpolation.
+  std::optional<Interpolation> method;
   std::optional<double> tolerance_rad;  // reduce keys within this error (and refine to reach it)
   // Fill the report's errors (costs as much as the resampling). Without it they stay 0, and a
   // tolerance is still checked for its warning.
@@ -90,7 +88,7 @@ struct ResampledTrack {
 ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid, const ResampleOptions& options);
 // The track resampleTrack makes of `track` with `method`, without keys: what a writer needs of
 // it before the keys are made.
-Track resampledShape(const Track& track, Method method);
+Track resampledShape(const Track& track, std::optional<Interpolation> method);
 // The same for a track done with once resampled: its rotations become the curve's keys, made
 // sign-continuous where they are instead of in a copy. `track` keeps its other members and
 // loses its rotations. `continuous_signs`: given when a reader made the (LINEAR or STEP)

@@ -19,7 +19,7 @@ struct BatchOptions {
   int jobs = 0;  // 0: one per core
   std::vector<std::string> inputs;
   ConvertOptions convert;
-  ResampleOptions resample;
+  ResampleArguments resample;
 };
 
 void setupBatch(CLI::App& app, BatchOptions& options);

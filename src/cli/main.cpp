@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
 
   ConvertOptions convert;
   setupConvert(app, convert);
-  ResampleOptions resample;
+  ResampleArguments resample;
   setupResample(app, resample);
   InspectOptions inspect;
   setupInspect(app, inspect);

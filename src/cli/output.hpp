@@ -17,15 +17,13 @@ struct OutputRequest {
   std::shared_ptr<io::GltfAsset> asset;  // glTF output: the asset to write the tracks into
   io::JsonWriteOptions json;
   bool embed = false;
-  size_t glb_json_bytes = 0;  // io::GltfWriteOptions'
 };
 
-// The files a clip becomes in the request's format (a .gltf may bring a .bin). For glTF, `keys`
-// may hold every track's keys encoded already (io::encodeGltfKeys); the writer then takes the
-// request's asset, releasing its buffers early if it is the only owner left; keys with values
-// later need `places` (io::writeGltf's). Errors: kInvalidInput for tracks glTF cannot hold (named).
-Result<std::vector<io::OutputFile>> clipFiles(const Clip& clip, OutputRequest request, Warnings* warnings,
-                                              std::vector<io::GltfKeys> keys = {}, std::vector<std::optional<io::GltfPlace>>* places = nullptr);
+// The files a clip becomes in the request's format (a .gltf may bring a .bin). Errors:
+// kInvalidInput for tracks glTF cannot hold (named), kUsage for BVH.
+Result<std::vector<io::OutputFile>> clipFiles(const Clip& clip, const OutputRequest& request, Warnings* warnings);
+// What glTF output of the request is written with.
+io::GltfWriteOptions gltfWriteOptions(const OutputRequest& request);
 
 // Serialises and writes atomically. Errors: kInvalidInput for tracks glTF cannot hold (named),
 // kOutputFailed when writing fails.

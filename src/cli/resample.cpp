@@ -11,18 +11,20 @@
 #include "rotkey/number_format.hpp"
 #include "rotation_options.hpp"
 #include "rotkey/express.hpp"
+#include "rotkey/io/gltf_stream_writer.hpp"
 #include "rotkey/resample.hpp"
 #include "validators.hpp"
-#include "write_ahead.hpp"
 
 namespace rotkey::cli {
 namespace {
 
-Result<Method> parseMethod(const std::string& name) {
-  static const std::map<std::string, Method> kByName = {
-      {"", Method::kOwn},           {"step", Method::kStep},   {"slerp", Method::kSlerp},
-      {"nlerp", Method::kNlerp},    {"bezier", Method::kBezier}, {"squad", Method::kSquad},
-      {"source", Method::kSource}};
+// --method: how to fill between the input keys; none (no --method) for each track's own.
+// "source" is linear in the track's own representation (per-angle for Euler keys).
+Result<std::optional<Interpolation>> parseMethod(const std::string& name) {
+  static const std::map<std::string, std::optional<Interpolation>> kByName = {
+      {"", std::nullopt},           {"step", Interpolation::kStep},     {"slerp", Interpolation::kSlerp},
+      {"nlerp", Interpolation::kNlerp}, {"bezier", Interpolation::kBezier}, {"squad", Interpolation::kSquad},
+      {"source", Interpolation::kLinear}};
   auto it = kByName.find(name);
   if (it == kByName.end()) return Status{Code::kUsage, "", "--method " + name + ": use step, slerp, nlerp, bezier, squad or source"};
   return it->second;
@@ -74,26 +76,24 @@ struct ChannelWork {
   const io::GltfAsset* asset;  // where deferred keys are read from
   bool deferred;               // glTF input: keys are read in the workers
   const std::map<std::string, std::vector<double>>& grids;
-  const rotkey::ResampleOptions& options;
+  const ResampleOptions& options;
   const std::map<std::string, io::SharedGltfTimes>& shared_times;  // glTF output: the grids in float32
-  WriteAhead* ahead;                  // the output written while the channels are done, or null
-  const std::vector<size_t>* order;   // its channel order, with `ahead`
+  io::GltfStreamWriter* writer;  // glTF output, else null
 };
 
 // Resamples every track on its animation's grid in `threads` workers: reads its keys where
-// they are deferred, and for glTF output (`encoded` sized to the tracks) encodes them to
-// float32 and drops the doubles, into `ahead` where there is one. Each track's keys are
-// dropped once done, so input and output are not both held. Returns the first channel's
-// error, whatever the threads did; results[n] holds track n's report (and keys, for JSON).
-Status resampleChannels(const ChannelWork& work, size_t threads, std::vector<Track>& tracks, std::vector<ResampledTrack>& results,
-                        std::vector<io::GltfKeys>& encoded) {
+// they are deferred, and for glTF output gives them to the writer, which encodes them to
+// float32 (the doubles are dropped). Each track's keys are dropped once done, so input and
+// output are not both held. Returns the first channel's error, whatever the threads did;
+// results[n] holds track n's report (and keys, for JSON output).
+Status resampleChannels(const ChannelWork& work, size_t threads, std::vector<Track>& tracks, std::vector<ResampledTrack>& results) {
   std::vector<Status> read_errors(tracks.size(), Status::success());
   std::vector<Status> encode_errors(tracks.size(), Status::success());
   std::atomic<size_t> next{0};
   auto worker_loop = [&]() {
     for (size_t i = next++; i < tracks.size(); i = next++) {
       // In the order the output is written in, where it is written while they are done.
-      const size_t n = work.ahead != nullptr ? (*work.order)[i] : i;
+      const size_t n = work.writer != nullptr ? work.writer->order()[i] : i;
       Track& track = tracks[n];
       // Rotation keys are made sign-continuous as they are read, while they are in cache.
       std::optional<SignReport> continuous_signs;
@@ -103,11 +103,8 @@ Status resampleChannels(const ChannelWork& work, size_t threads, std::vector<Tra
       }
       // Its rotations become the curve's keys; the rest of the track stays for what follows.
       results[n] = resampleTrack(std::move(track), work.grids.at(animationKey(track)), work.options, std::move(continuous_signs));
-      if (!encoded.empty()) {
-        Result<io::GltfKeys> keys = io::encodeGltfKeys(results[n].track, &work.shared_times.at(animationKey(track)));
-        if (!keys.ok()) encode_errors[n] = keys.status();
-        else if (work.ahead != nullptr) work.ahead->put(n, results[n].track, std::move(keys).value());
-        else encoded[n] = std::move(keys).value();
+      if (work.writer != nullptr) {
+        encode_errors[n] = work.writer->put(n, results[n].track, &work.shared_times.at(animationKey(track)));
         results[n].track = emptyLike(results[n].track);  // its doubles are done with
       }
       track = emptyLike(track);  // the input's keys are done with: input and output are not both held
@@ -125,9 +122,92 @@ Status resampleChannels(const ChannelWork& work, size_t threads, std::vector<Tra
   return Status::success();
 }
 
+// The command line, checked before anything is read.
+struct ResampleRequest {
+  ResampleOptions options;
+  std::vector<double> explicit_times;  // --times
+  io::Format output_format;
+  RotationChoice rotation;
+};
+
+Result<ResampleRequest> parseRequest(const ResampleArguments& args) {
+  const auto usage = [](const std::string& message) { return Status{Code::kUsage, "", message}; };
+  if (args.fps == 0 && args.times.empty()) return usage("resample needs --fps N or --times T0,T1,...");
+  if (args.report == "-" && args.output == "-") return usage("--report - and -o - cannot both use standard output");
+  ResampleRequest request;
+  Result<std::optional<Interpolation>> method = parseMethod(args.method);
+  if (!method.ok()) return method.status();
+  request.options.method = method.value();
+  if (args.tolerance_deg > 0) request.options.tolerance_rad = args.tolerance_deg * kPi / 180.0;
+  request.options.measure = !args.report.empty();
+  if (!args.times.empty()) {
+    Result<std::vector<double>> parsed = parseTimeList(args.times, "--times");
+    if (!parsed.ok()) return parsed.status();
+    request.explicit_times = std::move(parsed).value();
+  }
+  Result<io::Format> output_format = io::resolveOutputFormat(args.output, args.to, "--to");
+  if (!output_format.ok()) return output_format.status();
+  request.output_format = output_format.value();
+  request.options.float32_times = request.output_format != io::Format::kJson;
+  Result<RotationChoice> choice = parseRotationOptions(args.rotation, args.order, args.frame, args.unit);
+  if (!choice.ok()) return choice.status();
+  request.rotation = std::move(choice).value();
+  if (request.options.float32_times && request.rotation.format && request.rotation.format->representation != Representation::kQuaternion) {
+    return usage("glTF stores quaternions; --rotation " + args.rotation + " is for JSON output");
+  }
+  return request;
+}
+
+// glTF output: the grids rounded to float32, as a player will see them, and encoded once.
+Result<std::map<std::string, io::SharedGltfTimes>> float32Grids(std::map<std::string, std::vector<double>>& grids, bool uniform,
+                                                                const std::map<std::string, std::string>& names) {
+  std::map<std::string, io::SharedGltfTimes> shared;
+  for (auto& [key, grid] : grids) {
+    roundToFloat32(grid);
+    // A uniform grid ends on the last key's time, as uniformGrid merges a grid point closer
+    // than kGridMergeSeconds into it; one that float32 rounds onto it is merged the same way
+    // (float32 keys at the grid's own rate put the last two within a float32 step).
+    if (uniform && grid.size() >= 2 && grid[grid.size() - 2] == grid.back()) grid.erase(grid.end() - 2);
+    Result<std::shared_ptr<const std::vector<float>>> floats = io::encodeGltfTimes(grid, names.at(key));
+    if (!floats.ok()) return floats.status();
+    shared[key] = {grid, std::move(floats).value()};
+  }
+  return shared;
+}
+
+// The glTF writer for the resampled tracks: planned from them as they would be with one key a
+// grid time, so that a big output is written while the channels are done.
+std::unique_ptr<io::GltfStreamWriter> gltfWriter(const ResampleArguments& args, const ResampleRequest& request, LoadedInput& input,
+                                                 const std::map<std::string, io::SharedGltfTimes>& shared_times) {
+  const io::GltfWriteOptions options{args.output, request.output_format == io::Format::kGlb, args.embed};
+  const std::vector<Track>& tracks = input.clip.tracks;
+  // Linear in an Euler track's own angles inserts keys where the angles turn: no grid to plan from.
+  if (request.options.method == Interpolation::kLinear) return std::make_unique<io::GltfStreamWriter>(std::move(input.asset), options, tracks.size());
+  Clip shapes;
+  std::vector<std::shared_ptr<const std::vector<float>>> times;
+  for (const Track& track : tracks) {
+    shapes.tracks.push_back(resampledShape(track, request.options.method));
+    times.push_back(shared_times.at(animationKey(track)).floats);
+  }
+  return std::make_unique<io::GltfStreamWriter>(std::move(input.asset), options, shapes, times);
+}
+
+// A tolerance the refinement could not meet fails the run, and nothing is written.
+Status checkTolerancesMet(const std::vector<Track>& tracks, const std::vector<ResampledTrack>& results, double tolerance_deg) {
+  for (size_t n = 0; n < tracks.size(); ++n) {
+    if (results[n].report.unmet_error_rad > 0) {
+      return {Code::kUnmet, channelName(tracks[n]),
+              "the tolerance of " + formatNumberShort(tolerance_deg) + " deg cannot be met: the error reaches " +
+                  formatNumberShort(results[n].report.unmet_error_rad * 180 / kPi) + " deg with keys " + formatNumberShort(kMinRefineSeconds * 1e6) +
+                  " us apart"};
+    }
+  }
+  return Status::success();
+}
+
 }  // namespace
 
-void setupResample(CLI::App& app, ResampleOptions& options) {
+void setupResample(CLI::App& app, ResampleArguments& options) {
   CLI::App* resample = app.add_subcommand(
       "resample",
       "Resample every channel onto a grid of times, optionally reducing keys within a tolerance.\n"
@@ -159,109 +239,52 @@ void setupResample(CLI::App& app, ResampleOptions& options) {
   resample->add_flag("--allow-outside-paths", options.allow_outside_paths, "Read buffers outside the input's folder");
 }
 
-int runResample(const ResampleOptions& options, const CommonOptions& common) {
-  const auto usage = [](const std::string& message) { return reportError("", {Code::kUsage, "", message}); };
-  if (options.fps == 0 && options.times.empty()) return usage("resample needs --fps N or --times T0,T1,...");
-  if (options.report == "-" && options.output == "-") return usage("--report - and -o - cannot both use standard output");
-  Result<Method> method = parseMethod(options.method);
-  if (!method.ok()) return reportError("", method.status());
-  std::vector<double> explicit_times;
-  if (!options.times.empty()) {
-    Result<std::vector<double>> parsed = parseTimeList(options.times, "--times");
-    if (!parsed.ok()) return reportError("", parsed.status());
-    explicit_times = std::move(parsed).value();
-  }
-  Result<io::Format> output_format = io::resolveOutputFormat(options.output, options.to, "--to");
-  if (!output_format.ok()) return reportError("", output_format.status());
-  const bool json_output = output_format.value() == io::Format::kJson;
-  Result<RotationChoice> choice = parseRotationOptions(options.rotation, options.order, options.frame, options.unit);
-  if (!choice.ok()) return reportError("", choice.status());
-  if (!json_output && choice.value().format && choice.value().format->representation != Representation::kQuaternion) {
-    return usage("glTF stores quaternions; --rotation " + options.rotation + " is for JSON output");
-  }
+int runResample(const ResampleArguments& args, const CommonOptions& common) {
+  Result<ResampleRequest> parsed = parseRequest(args);
+  if (!parsed.ok()) return reportError("", parsed.status());
+  const ResampleRequest& request = parsed.value();
+  const bool json_output = request.output_format == io::Format::kJson;
 
-  Status spared = io::checkStandardOutputIsNotAnInput({options.input}, {options.output, options.report});
+  Status spared = io::checkStandardOutputIsNotAnInput({args.input}, {args.output, args.report});
   if (!spared.ok()) return reportError("", spared);
-  const std::string input_name = displayName(options.input);
+  const std::string input_name = displayName(args.input);
   // glTF keys are read channel by channel below, so that all of them are never decoded at once.
-  Result<LoadedInput> loaded = loadInput(options.input, {options.from, options.allow_outside_paths, options.scale, options.strict, true});
+  Result<LoadedInput> loaded = loadInput(args.input, {args.from, args.allow_outside_paths, args.scale, args.strict, true});
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : input_name, loaded.status());
   for (const std::string& warning : loaded.value().warnings) reportWarning(common, input_name, warning);
   if (json_output) warnAboutPassThrough(common, input_name, loaded.value());
   LoadedInput& input = loaded.value();
   std::vector<io::NamedPath> reads, writes;
-  addReads(reads, options.input, input, "the input");
-  addWrites(writes, options.output, output_format.value(), options.embed, "-o", &reads);
-  if (!options.report.empty()) addWrites(writes, options.report, io::Format::kJson, false, "--report", nullptr);
+  addReads(reads, args.input, input, "the input");
+  addWrites(writes, args.output, request.output_format, args.embed, "-o", &reads);
+  if (!args.report.empty()) addWrites(writes, args.report, io::Format::kJson, false, "--report", nullptr);
   if (Status aliased = io::checkNothingWrittenIsRead(reads, writes); !aliased.ok()) return reportError("", aliased);
 
-  const bool deferred = input.format == io::Format::kGltf || input.format == io::Format::kGlb;
   std::map<std::string, std::string> names;  // for messages
-  Result<std::map<std::string, std::vector<double>>> made = animationGrids(input, options.fps, explicit_times, &names);
+  Result<std::map<std::string, std::vector<double>>> made = animationGrids(input, args.fps, request.explicit_times, &names);
   if (!made.ok()) return reportError(input_name, made.status());
   std::map<std::string, std::vector<double>>& grids = made.value();
-
-  rotkey::ResampleOptions resample_options;
-  resample_options.method = method.value();
-  if (options.tolerance_deg > 0) resample_options.tolerance_rad = options.tolerance_deg * kPi / 180.0;
-  resample_options.measure = !options.report.empty();
-  const OutputKind kind = json_output ? OutputKind::kKeyframes : OutputKind::kGltf;
-  resample_options.float32_times = kind == OutputKind::kGltf;
-  if (resample_options.float32_times) {
-    for (auto& [key, grid] : grids) {
-      roundToFloat32(grid);
-      // A uniform grid ends on the last key's time, as uniformGrid merges a grid point closer
-      // than kGridMergeSeconds into it; one that float32 rounds onto it is merged the same way
-      // (float32 keys at the grid's own rate put the last two within a float32 step).
-      if (explicit_times.empty() && grid.size() >= 2 && grid[grid.size() - 2] == grid.back()) grid.erase(grid.end() - 2);
-    }
+  std::map<std::string, io::SharedGltfTimes> shared_times;
+  std::unique_ptr<io::GltfStreamWriter> writer;
+  const io::GltfAsset* asset = input.asset.get();  // the writer holds it from here on
+  if (!json_output) {
+    Result<std::map<std::string, io::SharedGltfTimes>> encoded = float32Grids(grids, request.explicit_times.empty(), names);
+    if (!encoded.ok()) return reportError(input_name, encoded.status());
+    shared_times = std::move(encoded).value();
+    writer = gltfWriter(args, request, input, shared_times);
   }
+
   // Channels are independent: workers take them in turn, results land by index, so the output
   // does not depend on the number of threads.
   std::vector<Track>& tracks = input.clip.tracks;
   std::vector<ResampledTrack> results(tracks.size());
-  // glTF output: each channel is encoded to float32 where it is resampled, and its doubles
-  // dropped, so that the output is never held in double precision all at once.
-  std::vector<io::GltfKeys> encoded(kind == OutputKind::kGltf ? tracks.size() : 0);
-  // Each grid in float32 once: the channels that keep it exactly share it, and one accessor.
-  std::map<std::string, io::SharedGltfTimes> shared_times;
-  if (!encoded.empty()) {
-    for (const auto& [key, grid] : grids) {
-      Result<std::shared_ptr<const std::vector<float>>> floats = io::encodeGltfTimes(grid, names[key]);
-      if (!floats.ok()) return reportError(input_name, floats.status());
-      shared_times[key] = {grid, std::move(floats).value()};
-    }
-  }
-  // A big glTF file is written while the channels are resampled, each once those before it
-  // are done (WriteAhead); a GLB's JSON, written last, gets a reserve planned from the channels
-  // as they would be with grid times, one key each. Standard output gets the same reserve.
-  std::optional<WriteAhead::Plan> plan;
-  std::unique_ptr<WriteAhead> ahead;
-  if (!encoded.empty() && method.value() != Method::kSource) {
-    Clip shapes;
-    std::vector<std::shared_ptr<const std::vector<float>>> times;
-    for (const Track& track : tracks) {
-      shapes.tracks.push_back(resampledShape(track, method.value()));
-      times.push_back(shared_times.at(animationKey(track)).floats);
-    }
-    const OutputRequest request{options.output, output_format.value(), input.asset, choice.value().json, options.embed};
-    plan = WriteAhead::plan(shapes, times, request);
-    if (plan) ahead = WriteAhead::open(*plan, request);
-  }
-  const size_t threads = std::min<size_t>(tracks.size(), options.threads > 0 ? static_cast<size_t>(options.threads)
-                                                                              : std::max(1u, std::thread::hardware_concurrency()));
-  const ChannelWork work{input.asset.get(), deferred, grids, resample_options, shared_times, ahead.get(), plan ? &plan->order : nullptr};
-  if (Status failed = resampleChannels(work, threads, tracks, results, encoded); !failed.ok()) return reportError(input_name, failed);
+  const size_t threads = std::min<size_t>(tracks.size(), args.threads > 0 ? static_cast<size_t>(args.threads)
+                                                                           : std::max(1u, std::thread::hardware_concurrency()));
+  const bool deferred = input.format == io::Format::kGltf || input.format == io::Format::kGlb;
+  const ChannelWork work{asset, deferred, grids, request.options, shared_times, writer.get()};
+  if (Status failed = resampleChannels(work, threads, tracks, results); !failed.ok()) return reportError(input_name, failed);
+  if (Status met = checkTolerancesMet(tracks, results, args.tolerance_deg); !met.ok()) return reportError(input_name, met);
 
-  // A tolerance the refinement could not meet fails the run, and nothing is written.
-  for (size_t n = 0; n < tracks.size(); ++n) {
-    if (results[n].report.unmet_error_rad > 0) {
-      return reportError(input_name, {Code::kUnmet, channelName(tracks[n]),
-                                      "the tolerance of " + formatNumberShort(options.tolerance_deg) + " deg cannot be met: the error reaches " +
-                                          formatNumberShort(results[n].report.unmet_error_rad * 180 / kPi) + " deg with keys " +
-                                          formatNumberShort(kMinRefineSeconds * 1e6) + " us apart"});
-    }
-  }
   Clip output;
   std::vector<ChannelReport> reports;
   for (size_t n = 0; n < tracks.size(); ++n) {
@@ -269,11 +292,11 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
     ResampledTrack& resampled = results[n];
     for (const std::string& warning : resampled.report.warnings) reportWarning(common, input_name, channelName(track) + ": " + warning);
     for (const std::string& note : resampled.report.notes) reportNote(common, input_name + ": " + channelName(track) + ": " + note);
-    if (kind == OutputKind::kGltf) {
-      output.tracks.push_back(std::move(resampled.track));  // already sign-continuous quaternions
+    if (!json_output) {
+      output.tracks.push_back(std::move(resampled.track));  // keys given to the writer
     } else {
-      const RotationFormat format = choice.value().format.value_or(track.format);
-      ExpressedTrack expressed = expressTrack(resampled.track, format, kind, 1e-6);
+      const RotationFormat format = request.rotation.format.value_or(track.format);
+      ExpressedTrack expressed = expressTrack(resampled.track, format, OutputKind::kKeyframes, 1e-6);
       warnAboutGimbalLock(common, input_name, channelName(track), expressed);
       output.tracks.push_back(std::move(expressed.track));
     }
@@ -282,42 +305,23 @@ int runResample(const ResampleOptions& options, const CommonOptions& common) {
 
   // The report is written with the output, so that on any error neither is.
   std::vector<io::OutputFile> report;
-  if (!options.report.empty()) report.push_back({options.report, reportJson(reports)});
-  const size_t glb_json_bytes = plan ? plan->glb_json_bytes : 0;
-  if (ahead != nullptr) {
-    // Laid out as written, unless a JSON outgrew its reserve: then the usual way, with the
-    // values read back. The asset is shared, not handed over, so that the writer can take it twice.
-    Warnings warnings = ahead->plannedWarnings();
-    Result<std::vector<io::OutputFile>> files = ahead->plannedFiles();
-    if (!ahead->asPlanned()) {
-      warnings.clear();
-      std::vector<std::optional<io::GltfPlace>> places;
-      files = clipFiles(output, {options.output, output_format.value(), input.asset, choice.value().json, options.embed, glb_json_bytes},
-                        &warnings, ahead->laterKeys(), &places);
-    }
+  if (!args.report.empty()) report.push_back({args.report, reportJson(reports)});
+  if (json_output) {
+    Result<std::vector<io::OutputFile>> files = clipFiles(output, {args.output, request.output_format, nullptr, request.rotation.json}, nullptr);
     if (!files.ok()) return reportError(input_name, files.status());
-    Result<bool> committed = ahead->commit(files.value(), report);
-    if (!committed.ok()) return reportError("", committed.status());
-    if (committed.value()) {
-      for (const std::string& warning : warnings) reportWarning(common, options.output, warning);
-      reportVerbose(common, options.output + ": written while the channels were resampled");
-      return 0;
-    }
-    reportVerbose(common, options.output + ": its JSON outgrew the room planned for it: written after the channels");
-    Result<std::vector<io::GltfKeys>> taken = ahead->takeBack();
-    if (!taken.ok()) return reportError("", taken.status());
-    encoded = std::move(taken).value();
-    ahead.reset();  // and its temporary
+    files.value().insert(files.value().end(), report.begin(), report.end());
+    Status written = io::writeOutputs(files.value());
+    return written.ok() ? 0 : reportError("", written);
   }
-  OutputRequest request{options.output, output_format.value(), json_output ? nullptr : std::move(input.asset),
-                        choice.value().json, options.embed, glb_json_bytes};  // moved: the writer may release the input's buffers
   Warnings warnings;
-  Result<std::vector<io::OutputFile>> files = clipFiles(output, std::move(request), &warnings, std::move(encoded));
-  for (const std::string& warning : warnings) reportWarning(common, options.output, warning);
-  if (!files.ok()) return reportError(input_name, files.status());
-  files.value().insert(files.value().end(), report.begin(), report.end());
-  Status written = io::writeOutputs(files.value());
-  if (!written.ok()) return reportError("", written);
+  Result<io::GltfStreamWriter::Written> written = writer->finish(output, report, &warnings);
+  for (const std::string& warning : warnings) reportWarning(common, args.output, warning);
+  if (!written.ok()) return reportError(written.status().code == Code::kOutputFailed ? "" : input_name, written.status());
+  if (written.value() == io::GltfStreamWriter::Written::kWhileTheChannelsCame) {
+    reportVerbose(common, args.output + ": written while the channels were resampled");
+  } else if (written.value() == io::GltfStreamWriter::Written::kAfterItsJsonOutgrewItsReserve) {
+    reportVerbose(common, args.output + ": its JSON outgrew the room planned for it: written after the channels");
+  }
   return 0;
 }
 

@@ -9,7 +9,7 @@
 
 namespace rotkey::cli {
 
-struct ResampleOptions {
+struct ResampleArguments {
   std::string input, output, from, to;
   double fps = 0;
   std::string times;  // --times T0,T1,...
@@ -24,7 +24,7 @@ struct ResampleOptions {
   bool strict = false;  // --strict, for BVH input
 };
 
-void setupResample(CLI::App& app, ResampleOptions& options);
-int runResample(const ResampleOptions& options, const CommonOptions& common);
+void setupResample(CLI::App& app, ResampleArguments& options);
+int runResample(const ResampleArguments& options, const CommonOptions& common);
 
 }  // namespace rotkey::cli

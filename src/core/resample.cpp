@@ -433,36 +433,25 @@ void noteGimbalLock(const Track& track, const std::vector<Quat>& keys, ResampleR
   }
 }
 
+Interpolation interpolationOf(std::optional<Interpolation> method, const Track& track) { return method.value_or(track.interpolation); }
+
 // The report's sign flips, and for short-path methods a warning about keys half a turn apart:
 // from the pass that made the curve's signs continuous.
-void reportSigns(const Track& track, const RotationCurve& curve, const Method method, ResampleReport& report) {
+void reportSigns(const Track& track, const RotationCurve& curve, std::optional<Interpolation> method, ResampleReport& report) {
   const SignReport& signs = curve.signReport();
   report.sign_flips_fixed = signs.flips;
-  const bool short_path = method == Method::kSlerp || method == Method::kNlerp ||
-                          (method == Method::kOwn && (track.interpolation == Interpolation::kSlerp || track.interpolation == Interpolation::kNlerp));
+  const Interpolation interpolation = interpolationOf(method, track);
+  const bool short_path = interpolation == Interpolation::kSlerp || interpolation == Interpolation::kNlerp;
   if (short_path && signs.first_half_turn < curve.keys().size()) {
     report.warnings.push_back("keys " + std::to_string(signs.first_half_turn) + " and " + std::to_string(signs.first_half_turn + 1) +
                               " are 180 deg apart: the direction of the short path between them is undefined");
   }
 }
 
-Interpolation interpolationOf(Method method, const Track& track) {
-  switch (method) {
-    case Method::kOwn: return track.interpolation;
-    case Method::kStep: return Interpolation::kStep;
-    case Method::kSlerp: return Interpolation::kSlerp;
-    case Method::kNlerp: return Interpolation::kNlerp;
-    case Method::kBezier: return Interpolation::kBezier;
-    case Method::kSquad: return Interpolation::kSquad;
-    case Method::kSource: return Interpolation::kLinear;
-  }
-  return track.interpolation;
-}
-
 ResampledTrack resampleValues(const Track& track, const std::vector<double>& grid, const ResampleOptions& options) {
   ResampledTrack out;
   Track intended = track;
-  if (options.method == Method::kStep) intended.interpolation = Interpolation::kStep;
+  if (options.method == Interpolation::kStep) intended.interpolation = Interpolation::kStep;
   out.track = resampledShape(track, options.method);
   Track& t = out.track;
   t.times = grid;
@@ -896,14 +885,14 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
 
 }  // namespace
 
-Track resampledShape(const Track& track, Method method) {
+Track resampledShape(const Track& track, std::optional<Interpolation> method) {
   Track shape = emptyLike(track);
   if (track.path == Path::kRotation) {
     shape.format = RotationFormat{Representation::kQuaternion, {}};
     shape.interpolation = interpolationOf(method, track) == Interpolation::kStep ? Interpolation::kStep : Interpolation::kSlerp;
   } else {
     // Values are sampled with their own interpolation and written linear; step stays step.
-    const bool step = method == Method::kStep || track.interpolation == Interpolation::kStep;
+    const bool step = method == Interpolation::kStep || track.interpolation == Interpolation::kStep;
     shape.interpolation = step ? Interpolation::kStep : Interpolation::kLinear;
   }
   return shape;

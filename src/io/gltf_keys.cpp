@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "rotkey/interpolate.hpp"
-#include "rotkey/io/gltf.hpp"
+#include "gltf_layout.hpp"
 #include "rotkey/io/xyzw.hpp"
 #include "rotkey/number_format.hpp"
 #include "rotkey/platform/memory.hpp"

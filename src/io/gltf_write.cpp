@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -10,6 +11,7 @@
 
 #include "base64.hpp"
 #include "gltf_asset.hpp"
+#include "gltf_layout.hpp"
 #include "gltf_references.hpp"
 #include "rotkey/io/glb.hpp"
 
@@ -107,12 +109,12 @@ class Writer {
  public:
   // `keys`: each track's, encoded already; empty to encode them here.
   // `owned_base`: `base` when the writer shares its ownership and may release its buffers.
-  // `places`: where each track's later values go, when some are (GltfKeys::values_later).
   Writer(const Clip& clip, std::vector<GltfKeys> keys, const GltfAsset* base, std::shared_ptr<GltfAsset> owned_base,
-         const GltfWriteOptions& options, Warnings* warnings, std::vector<std::optional<GltfPlace>>* places = nullptr)
-      : clip_(clip), keys_(std::move(keys)), base_(base), owned_base_(std::move(owned_base)), options_(options), warnings_(warnings), places_(places) {}
+         const GltfWriteOptions& options, Warnings* warnings)
+      : clip_(clip), keys_(std::move(keys)), base_(base), owned_base_(std::move(owned_base)), options_(options), warnings_(warnings) {}
 
-  Result<std::vector<OutputFile>> write() {
+  Result<GltfLayout> layOut() {
+    later_pieces_.assign(clip_.tracks.size(), std::nullopt);
     if (base_ != nullptr) {
       document_ = base_->document;
     } else {
@@ -128,7 +130,7 @@ class Writer {
     }
     if (Status s = writeAnimations(); !s.ok()) return s;
     finishBuffers();
-    return files();
+    return layout();
   }
 
  private:
@@ -138,7 +140,7 @@ class Writer {
   std::shared_ptr<GltfAsset> owned_base_;
   const GltfWriteOptions& options_;
   Warnings* warnings_;
-  std::vector<std::optional<GltfPlace>>* places_;
+  std::vector<std::optional<size_t>> later_pieces_;
   json document_;
   BinaryBuilder binary_;
   json accessors_ = json::array();
@@ -405,13 +407,13 @@ class Writer {
         const size_t track_index = static_cast<size_t>(track - clip_.tracks.data());
         size_t output = 0;
         if (keys.value().values_later > 0) {
-          // Its binary is the first output file's tail (files()), written as pieces unless embedded.
-          if (places_ == nullptr || (!options_.binary && (options_.embed || options_.output_path == "-"))) {
+          // Its binary is a file of its own (or the GLB's tail), written as pieces, unless embedded.
+          if (!binaryIsAFile()) {
             return Status{Code::kUsage, "", "internal: later values for an output whose binary is not written as pieces"};
           }
           const size_t floats = keys.value().values_later;
           output = addFloatAccessor(SharedBytes::placeFor(floats * sizeof(float)), floats, components, type);
-          (*places_)[track_index] = GltfPlace{0, binary_.lastPiece()};
+          later_pieces_[track_index] = binary_.lastPiece();
         } else {
           auto values = std::make_shared<const std::vector<float>>(std::move(keys.value().values));
           output = addFloatAccessor(std::move(values), components, type);
@@ -484,7 +486,7 @@ class Writer {
     }
     buffer["byteLength"] = binary_.size();
     if (!options_.binary) {
-      if (options_.embed || options_.output_path == "-") {
+      if (!binaryIsAFile()) {
         buffer["uri"] = "data:application/octet-stream;base64," + base64Encode(binary_.joined());
       } else {
         buffer["uri"] = percentEncodePath(binName());
@@ -495,36 +497,45 @@ class Writer {
 
   std::string binName() const { return std::filesystem::path(gltfBinPath(options_.output_path)).filename().string(); }
 
-  std::vector<OutputFile> files() {
-    const size_t bin_size = binary_.size();  // padded by finishBuffers
-    std::vector<OutputFile> out;
-    if (options_.binary) {
-      out.push_back({options_.output_path, makeGlbHead(document_.dump(), bin_size, options_.glb_json_bytes), binary_.takePieces()});
-      return out;
+  bool binaryIsAFile() const { return options_.binary || (!options_.embed && options_.output_path != "-"); }
+
+  GltfLayout layout() {
+    GltfLayout out;
+    out.json = options_.binary ? document_.dump() : document_.dump(2) + "\n";
+    out.binary_bytes = binary_.size();  // padded by finishBuffers
+    if (binaryIsAFile() && out.binary_bytes > 0) {
+      out.binary_path = options_.binary ? options_.output_path : gltfBinPath(options_.output_path);
+      out.binary = binary_.takePieces();
     }
-    const bool separate_bin = bin_size > 0 && !options_.embed && options_.output_path != "-";
-    if (separate_bin) {
-      out.push_back({gltfBinPath(options_.output_path), {}, binary_.takePieces()});
-    }
-    out.push_back({options_.output_path, document_.dump(2) + "\n"});
+    out.later_pieces = std::move(later_pieces_);
     return out;
   }
 };
 
 }  // namespace
 
-Result<std::vector<OutputFile>> writeGltf(const Clip& clip, const GltfAsset* base, const GltfWriteOptions& options,
-                                          Warnings* warnings) {
-  return Writer(clip, {}, base, nullptr, options, warnings).write();
+Result<GltfLayout> layOutGltf(const Clip& clip, std::vector<GltfKeys> keys, const GltfAsset* base, std::shared_ptr<GltfAsset> releasable,
+                              const GltfWriteOptions& options, Warnings* warnings) {
+  assert(keys.empty() || keys.size() == clip.tracks.size());
+  assert(releasable == nullptr || releasable.get() == base);
+  return Writer(clip, std::move(keys), base, std::move(releasable), options, warnings).layOut();
 }
 
-Result<std::vector<OutputFile>> writeGltf(const Clip& clip, std::vector<GltfKeys> keys, std::shared_ptr<GltfAsset> base,
-                                          const GltfWriteOptions& options, Warnings* warnings,
-                                          std::vector<std::optional<GltfPlace>>* places) {
-  if (keys.size() != clip.tracks.size()) return Status{Code::kUsage, "", "internal: writeGltf got keys for " + std::to_string(keys.size()) + " of " + std::to_string(clip.tracks.size()) + " tracks"};
-  if (places != nullptr) places->assign(clip.tracks.size(), std::nullopt);
-  const GltfAsset* raw = base.get();
-  return Writer(clip, std::move(keys), raw, std::move(base), options, warnings, places).write();
+std::vector<OutputFile> gltfFiles(GltfLayout layout, const GltfWriteOptions& options, size_t glb_json_bytes) {
+  std::vector<OutputFile> out;
+  if (options.binary) {
+    out.push_back({options.output_path, makeGlbHead(layout.json, layout.binary_bytes, glb_json_bytes), std::move(layout.binary)});
+    return out;
+  }
+  if (!layout.binary_path.empty()) out.push_back({layout.binary_path, {}, std::move(layout.binary)});
+  out.push_back({options.output_path, std::move(layout.json)});
+  return out;
+}
+
+Result<std::vector<OutputFile>> writeGltf(const Clip& clip, const GltfAsset* base, const GltfWriteOptions& options, Warnings* warnings) {
+  Result<GltfLayout> layout = layOutGltf(clip, {}, base, nullptr, options, warnings);
+  if (!layout.ok()) return layout.status();
+  return gltfFiles(std::move(layout).value(), options);
 }
 
 bool sameGltfChannel(const Track& a, const Track& b) {

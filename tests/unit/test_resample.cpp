@@ -281,7 +281,7 @@ TEST(Resample, TheMeasuredErrorOfASmoothCurveIsItsLargestBetweenGridKeys) {
     }
     const Track track = slerpTrack(times, keys);
     ResampleOptions options;
-    options.method = Method::kBezier;
+    options.method = Interpolation::kBezier;
     const ResampledTrack r = resampleTrack(track, uniformGrid(0, 2, 24), options);
     Track intended = track;
     intended.interpolation = Interpolation::kBezier;
@@ -302,7 +302,7 @@ TEST(Resample, AGridTimeOnAKeySamplesTheFirstKeyWithinItsSnap) {
   const std::vector<Quat> keys = {aboutAxis(Vec3(0, 0, 1), 0.0), aboutAxis(Vec3(0, 0, 1), 0.2), aboutAxis(Vec3(0, 0, 1), 0.3),
                                   aboutAxis(Vec3(0, 0, 1), 0.5)};
   const Track track = slerpTrack({0.0, 1.0 - delta, 1.0, 2.0}, keys);
-  for (const Method method : {Method::kBezier, Method::kSquad, Method::kNlerp}) {
+  for (const Interpolation method : {Interpolation::kBezier, Interpolation::kSquad, Interpolation::kNlerp}) {
     ResampleOptions options;
     options.method = method;
     const ResampledTrack r = resampleTrack(track, {0.0, 1.0, 2.0}, options);

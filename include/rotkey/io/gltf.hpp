@@ -63,66 +63,26 @@ struct GltfWriteOptions {
   std::string output_path;  // decides the name of the .bin beside a .gltf; "-" embeds
   bool binary = false;      // .glb
   bool embed = false;       // .gltf with data: URIs instead of a .bin
-  // A GLB's JSON chunk is padded with spaces to at least this: a reserve laid out before the
-  // JSON was known, as the binary after it was written (cli::WriteAhead).
-  size_t glb_json_bytes = 0;
 };
 
 // The files of the output asset: with `base`, a copy of that asset whose animations are
 // exactly `clip`'s tracks (grouped by source_animation, then by animation name); without, a
 // minimal asset with a scene and one node per target. Rotation tracks must be quaternion
 // tracks with step, slerp or cubicspline interpolation, other tracks step, linear or
-// cubicspline (expressTrack with OutputKind::kGltf makes them so).
+// cubicspline (expressTrack with OutputKind::kGltf makes them so). The whole output is held
+// until it is written; GltfStreamWriter (gltf_stream_writer.hpp) writes it channel by channel.
 Result<std::vector<OutputFile>> writeGltf(const Clip& clip, const GltfAsset* base,
                                           const GltfWriteOptions& options, Warnings* warnings);
 
-// A track's keys as glTF stores them: float32 times, and float32 values (x, y, z, w per rotation
-// key; for CUBICSPLINE in-tangent, value, out-tangent per key). This is the per-track part of
-// writing, so a caller with many tracks can do it in parallel, and drop the double-precision
-// keys as it goes. Errors: two times that float32 cannot tell apart.
-// Tracks whose keys come at the same times (an animation's resampling grid) share them, and so
-// one glTF accessor.
-struct GltfKeys {
-  std::shared_ptr<const std::vector<float>> times;
-  std::vector<float> values;
-  // Instead of values: how many floats of them come later. The writer leaves a place for them
-  // in the output's binary (SharedBytes::placeFor), written through PendingOutputs.
-  size_t values_later = 0;
-  // hashGltfTimes(*times), where the encoder made the times (and had them in cache); else 0.
-  uint64_t times_hash = 0;
-};
-// Where the writer left the place of a track's later values: tail piece `piece` of output file
-// `file` (the GLB, or the .bin beside a .gltf).
-struct GltfPlace {
-  size_t file = 0;
-  size_t piece = 0;
-};
-// Times several tracks have, encoded once: `seconds` and their float32 values.
+// Times several tracks have (an animation's resampling grid), encoded once: `seconds` and
+// their float32 values. The writers share one accessor for them.
 struct SharedGltfTimes {
   std::vector<double> seconds;
   std::shared_ptr<const std::vector<float>> floats;
 };
-// `shared`: times to take instead of encoding the track's own when they are the same.
-Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared = nullptr);
-// A hash of float32 times, equal for lists that compare equal (0 and −0 alike); never 0.
-uint64_t hashGltfTimes(const std::vector<float>& times);
-// The float32 times of `seconds` for the track named `name`, strictly increasing. Errors: two
-// times float32 merges.
+// The float32 times of `seconds` for the track named `name`, strictly increasing. Errors: a
+// time past float32, two times float32 merges.
 Result<std::shared_ptr<const std::vector<float>>> encodeGltfTimes(const std::vector<double>& seconds, const std::string& name);
-
-// writeGltf for tracks whose keys are encoded already: keys[n] are those of clip.tracks[n] (whose
-// own key vectors may then be empty). They become the output's binary as they are. When the
-// writer is `base`'s only owner, it also releases the asset's buffers once it has copied what
-// the output keeps of them: then input and output are not both held in full. `places`, when
-// given, gets each track's GltfPlace (tracks whose values are not later get none); later
-// values need a binary that is written as pieces (a GLB, or a .gltf with a .bin).
-Result<std::vector<OutputFile>> writeGltf(const Clip& clip, std::vector<GltfKeys> keys, std::shared_ptr<GltfAsset> base,
-                                          const GltfWriteOptions& options, Warnings* warnings,
-                                          std::vector<std::optional<GltfPlace>>* places = nullptr);
-
-// Whether writeGltf writes the channels of `a` and `b` alike but for their keys: it compares all
-// that the writer reads of a track besides them.
-bool sameGltfChannel(const Track& a, const Track& b);
 
 // For --into: gives every track whose target is a name the index of the node with that name.
 // Errors: targets that name no node (all listed), names shared by several nodes.

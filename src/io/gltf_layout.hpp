@@ -1,0 +1,65 @@
+// Inside src/io: the layout of a glTF output, which writeGltf and GltfStreamWriter share. One
+// function lays out the document and the binary; the two writers only differ in when the
+// keys' bytes come (all before, or as each channel is done).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rotkey/io/file.hpp"
+#include "rotkey/io/gltf.hpp"
+#include "rotkey/io/shared_bytes.hpp"
+#include "rotkey/status.hpp"
+#include "rotkey/track.hpp"
+
+namespace rotkey::io {
+
+// A track's keys as glTF stores them: float32 times, and float32 values (x, y, z, w per
+// rotation key; for CUBICSPLINE in-tangent, value, out-tangent per key). Tracks whose keys come
+// at the same times (an animation's resampling grid) share them, and so one accessor.
+struct GltfKeys {
+  std::shared_ptr<const std::vector<float>> times;
+  std::vector<float> values;
+  // Instead of values: how many floats of them the layout leaves room for, to be written into
+  // the output file later (SharedBytes::placeFor).
+  size_t values_later = 0;
+  // hashGltfTimes(*times), where the encoder made the times (and had them in cache); else 0.
+  uint64_t times_hash = 0;
+};
+
+// Encodes one track; `shared`: times to take instead of the track's own when they are the same.
+// Errors: a value past float32, two times float32 cannot tell apart.
+Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared = nullptr);
+// A hash of float32 times, equal for lists that compare equal (0 and −0 alike); never 0.
+uint64_t hashGltfTimes(const std::vector<float>& times);
+
+// The output asset before it becomes files: its JSON and the pieces of its one buffer.
+struct GltfLayout {
+  std::string json;                    // .glb: compact; .gltf: indented, with a final newline
+  std::vector<SharedBytes> binary;     // each piece 4-byte aligned; the last pads the buffer
+  uint64_t binary_bytes = 0;           // their sum (the buffer's byteLength)
+  std::string binary_path;             // the GLB, or the .bin beside a .gltf; empty when embedded
+  // Per track, when its values are later (GltfKeys::values_later): the piece left for them.
+  std::vector<std::optional<size_t>> later_pieces;
+};
+
+// Lays out `clip` as writeGltf's comment says. `keys[n]`, if given, are clip.tracks[n]'s,
+// encoded (the tracks' own keys may then be empty); without, each track is encoded as it is laid
+// out. `releasable`: `base` when the caller hands its ownership over; if it is then the only
+// owner, the asset's buffers are released once what the output keeps of them is copied.
+// Errors: as writeGltf's; later values for an output whose binary is not a file of its own.
+Result<GltfLayout> layOutGltf(const Clip& clip, std::vector<GltfKeys> keys, const GltfAsset* base, std::shared_ptr<GltfAsset> releasable,
+                              const GltfWriteOptions& options, Warnings* warnings);
+
+// The files of a layout: a GLB whose JSON chunk is padded with spaces to at least
+// `glb_json_bytes` (a reserve laid out before the JSON was known), or a .gltf and its .bin.
+std::vector<OutputFile> gltfFiles(GltfLayout layout, const GltfWriteOptions& options, size_t glb_json_bytes = 0);
+
+// Whether the layout of `a` and `b` is the same but for their keys: it compares all that the
+// writer reads of a track besides them.
+bool sameGltfChannel(const Track& a, const Track& b);
+
+}  // namespace rotkey::io
