@@ -94,7 +94,7 @@ struct AcceptedInterval {
 // and this is where the refinement spends its time.
 class ChainIntervals {
  public:
-  ChainIntervals(const RotationCurve& curve, double limit, double unchecked_arc_squared)
+  ChainIntervals(CurveSampler& curve, double limit, double unchecked_arc_squared)
       : curve_(curve), limit_(limit), line_limit_(std::sqrt(limit) * (1 - 1e-9)), unchecked_arc_squared_(unchecked_arc_squared) {}
 
   // If (t0, t1] is such an interval: its check points appended to `times` and `values`, the
@@ -114,7 +114,7 @@ class ChainIntervals {
   bool lineKeepsWithin(const Quat& start, const Quat& end, double t0, double t1, const std::vector<double>& times, const std::vector<Quat>& values,
                        size_t begin, const ChainPoints& points) const;
 
-  const RotationCurve& curve_;
+  CurveSampler& curve_;
   double limit_;
   double line_limit_;  // the limit as a distance, a hair inside
   double unchecked_arc_squared_;

@@ -25,8 +25,33 @@ SegmentPosition locate(const std::vector<double>& times, double t);
 // sampling in time order then costs O(1) per sample instead of a binary search.
 SegmentPosition locate(const std::vector<double>& times, double t, size_t* hint);
 
+class RotationCurve;
+
+// What sampling a curve remembers from one sample to the next (ozz-animation's
+// SamplingJob::Context): the segment of the last sample, the Bézier controls of the last keys
+// and the turn bounds of the segments ahead. With it, samples in time order cost O(1) each
+// instead of a binary search, and a Bézier key's controls are computed once, not at every
+// sample. A fresh cursor is always right, only slower; one cursor serves one thread.
+class CurveCursor {
+ private:
+  friend class RotationCurve;
+  struct CachedControls {
+    size_t key = static_cast<size_t>(-1);
+    KeyControls controls;
+  };
+  size_t segment_ = 0;  // of the last sample
+  size_t located_ = 0;  // of the last locate()
+  std::array<CachedControls, 8> bezier_controls_;  // key k in slot k % 8
+  // bezierTurnBoundsFromKeys of the segment last asked for that had none and a few after it,
+  // from segment bezier_bounds_begin_ on: resampling at the keys asks for few, or none.
+  std::vector<double> bezier_turn_bounds_;
+  size_t bezier_bounds_begin_ = 0;
+  WideSegmentCursor wide_;  // narrowSegmentsTurnLess's, in the curve's wide segments
+};
+
 // A rotation track prepared for sampling: sign-continuous keys and spline controls are built
-// once. The track must outlive the curve.
+// once, and never change; threads may share a curve, each sampling it with its own cursor
+// (CurveSampler). The track must outlive the curve.
 class RotationCurve {
  public:
   explicit RotationCurve(const Track& track);
@@ -41,12 +66,19 @@ class RotationCurve {
   explicit RotationCurve(Track&&) = delete;
   RotationCurve(Track&&, Interpolation) = delete;
   Interpolation interpolation() const { return interpolation_; }
-  Quat at(double t) const;
-  Quat atSegment(size_t segment, double u) const {
+  // The curve at time t (clamped to the keys' range).
+  Quat at(double t, CurveCursor& cursor) const;
+  // The same with a fresh cursor: a binary search, for a few samples.
+  Quat at(double t) const {
+    CurveCursor fresh;
+    return at(t, fresh);
+  }
+  // The curve at u in [0, 1) of segment `segment` (from key segment to key segment + 1).
+  Quat atSegment(size_t segment, double u, CurveCursor& cursor) const {
     // At a key, inline: grids often fall on keys. Readers normalise every key but CUBICSPLINE
     // values, which Hermite uses as stored.
     if ((u == 0.0 || segment + 1 >= keys_.size()) && interpolation_ != Interpolation::kCubicSpline) return keys_[segment];
-    return insideSegment(segment, u);
+    return insideSegment(segment, u, cursor);
   }
   const Track& track() const { return track_; }
   // The keys as played: sign-continuous, except for CUBICSPLINE (components as stored).
@@ -54,51 +86,61 @@ class RotationCurve {
   // An upper bound of the angle the curve turns within segment k (from key k to key k+1), or
   // +inf where none is known cheaply (squad). A Bézier segment turns no more than its control
   // polygon (each de Casteljau step shortens it, by the triangle inequality on the sphere).
-  double segmentTurnBound(size_t k) const {
+  double segmentTurnBound(size_t k, CurveCursor& cursor) const {
     // Inline for Bézier curves whose keys bound the segment, as good as all of them: resampling
     // asks once or twice a sample.
-    const size_t i = k - bezier_bounds_begin_;  // past the end when k is before it
-    if (i < bezier_turn_bounds_.size() && bezier_turn_bounds_[i] < std::numeric_limits<double>::infinity()) return bezier_turn_bounds_[i];
-    return generalTurnBound(k);
+    const size_t i = k - cursor.bezier_bounds_begin_;  // past the end when k is before it
+    if (i < cursor.bezier_turn_bounds_.size() && cursor.bezier_turn_bounds_[i] < std::numeric_limits<double>::infinity()) {
+      return cursor.bezier_turn_bounds_[i];
+    }
+    return generalTurnBound(k, cursor);
   }
   // Whether segments [first, end) turn less than `angle` in all, known from the keys' widths
   // (SignReport's wide segments) without bounding each one: an nlerp segment of narrow keys
   // turns less than 10°, and a Bézier one less than kNarrowBezierSegmentBound where its
   // neighbours are narrow too and its interval is at most twice theirs. False when that does
   // not show it (segmentTurnBound may), and for other curves.
-  bool narrowSegmentsTurnLess(size_t first, size_t end, double angle) const;
+  bool narrowSegmentsTurnLess(size_t first, size_t end, double angle, CurveCursor& cursor) const;
   // locate(track().times, t), quick when t moves forward from one call to the next.
-  SegmentPosition locate(double t) const { return rotkey::locate(track_.times, t, &locate_hint_); }
+  SegmentPosition locate(double t, CurveCursor& cursor) const { return rotkey::locate(track_.times, t, &cursor.located_); }
   // How many keys had to be negated to make signs continuous.
   int signFlips() const { return signs_.negated; }
   // The keys' dot products as given (signReport).
   const SignReport& signReport() const { return signs_; }
 
  private:
+  // The Bézier controls of key k, computed when a segment first needs them and kept in the
+  // cursor for the last few keys asked for (sampling moves forward): a curve sampled at its own
+  // keys, or whose turn its keys bound, needs none, and no array of them is ever held.
+  const KeyControls& bezierControlsOf(size_t k, CurveCursor& cursor) const;
+  double generalTurnBound(size_t k, CurveCursor& cursor) const;  // segmentTurnBound where it is not inline
+  Quat insideSegment(size_t k, double u, CurveCursor& cursor) const;  // atSegment where it is not inline
+
   const Track& track_;
   Interpolation interpolation_;
-  // The Bézier controls of key k, computed when a segment first needs them and kept for the
-  // last few keys asked for (sampling moves forward): a curve sampled at its own keys, or
-  // whose turn its keys bound, needs none, and no array of them is ever held.
-  const KeyControls& bezierControlsOf(size_t k) const;
-  double generalTurnBound(size_t k) const;  // segmentTurnBound where it is not inline
-  Quat insideSegment(size_t k, double u) const;  // atSegment where it is not inline
-
-  std::vector<Quat> keys_;     // sign-continuous
+  std::vector<Quat> keys_;            // sign-continuous
   std::vector<Quat> squad_controls_;  // s_i
-  // bezierTurnBoundsFromKeys of the segment last asked for that had none and a few after it,
-  // from segment bezier_bounds_begin_ on: resampling at the keys asks for few, or none.
-  mutable std::vector<double> bezier_turn_bounds_;
-  mutable size_t bezier_bounds_begin_ = 0;
-  mutable WideSegmentCursor wide_cursor_;  // narrowSegmentsTurnLess's, in signs_.wide_segments
-  struct CachedControls {
-    size_t key = static_cast<size_t>(-1);
-    KeyControls controls;
-  };
-  mutable std::array<CachedControls, 8> bezier_cache_;  // key k in slot k % 8
   SignReport signs_;
-  mutable size_t hint_ = 0;    // segment of the last sample (a curve is used by one thread)
-  mutable size_t locate_hint_ = 0;  // the same for locate()
+};
+
+// A curve with a cursor of its own: what one thread samples a curve through, in time order.
+class CurveSampler {
+ public:
+  explicit CurveSampler(const RotationCurve& curve) : curve_(curve) {}
+  Quat at(double t) { return curve_.at(t, cursor_); }
+  Quat atSegment(size_t segment, double u) { return curve_.atSegment(segment, u, cursor_); }
+  double segmentTurnBound(size_t k) { return curve_.segmentTurnBound(k, cursor_); }
+  bool narrowSegmentsTurnLess(size_t first, size_t end, double angle) { return curve_.narrowSegmentsTurnLess(first, end, angle, cursor_); }
+  SegmentPosition locate(double t) { return curve_.locate(t, cursor_); }
+  const RotationCurve& curve() const { return curve_; }
+  Interpolation interpolation() const { return curve_.interpolation(); }
+  const Track& track() const { return curve_.track(); }
+  const std::vector<Quat>& keys() const { return curve_.keys(); }
+  const SignReport& signReport() const { return curve_.signReport(); }
+
+ private:
+  const RotationCurve& curve_;
+  CurveCursor cursor_;
 };
 
 // The value of a translation, scale or weights track at t, track.width numbers.

@@ -30,7 +30,7 @@ struct SlerpKeys {
 // Keys at every original key time plus midpoints inserted (recursively) until the slerp
 // between neighbours is within tolerance_rad of the curve at every check point. Precondition:
 // tolerance_rad > 0.
-SlerpKeys refineToSlerp(const RotationCurve& curve, double tolerance_rad);
+SlerpKeys refineToSlerp(CurveSampler& curve, double tolerance_rad);
 
 // True when playing the track's keys with slerp reproduces the track exactly: its
 // interpolation is step or slerp, or linear in a quaternion or matrix representation.

@@ -37,7 +37,8 @@ ChannelDiff compare(const Track& a, const Track& b, double fps) {
   double sum = 0;
   const std::vector<double> times = compareTimes(a, b, fps);
   if (a.path == Path::kRotation) {
-    const RotationCurve ca(a), cb(b);
+    const RotationCurve played_a(a), played_b(b);
+    CurveSampler ca(played_a), cb(played_b);
     for (double t : times) {
       const double e = angularDistance(ca.at(t), cb.at(t)) * 180.0 / kPi;
       d.max = std::max(d.max, e);

@@ -149,7 +149,8 @@ int runPlot(const PlotOptions& options, const CommonOptions& common) {
                                                 : std::vector<std::string>{"x", "y", "z", "w"};
   for (size_t p = 0; p < tracks.size(); ++p) {
     const Track& track = *tracks[p];
-    const RotationCurve curve(track);
+    const RotationCurve played(track);
+    CurveSampler curve(played);
     const int top = static_cast<int>(p) * kPanelHeight + 10;
     const double t0 = track.times.front(), t1 = track.times.back() > t0 ? track.times.back() : t0 + 1;
     // Samples plus the keys themselves, in time order, so corners are drawn where they are.

@@ -57,7 +57,8 @@ int runSample(const SampleOptions& options, const CommonOptions& common) {
     if (!options.animation.empty() && track.animation != options.animation) continue;
     std::vector<std::vector<double>> values;
     if (track.path == Path::kRotation) {
-      const RotationCurve curve(track);
+      const RotationCurve played(track);
+      CurveSampler curve(played);
       const int width = parameterCount(format.representation);
       std::vector<double> previous;
       for (double t : at.value()) {

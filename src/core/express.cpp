@@ -38,7 +38,8 @@ ExpressedTrack expressTrack(const Track& input, const RotationFormat& requested,
 
   if (!carriesOver(input, format, kind)) {
     const RotationCurve curve(input);
-    SlerpKeys keys = refineToSlerp(curve, tolerance_rad);
+    CurveSampler sampler(curve);
+    SlerpKeys keys = refineToSlerp(sampler, tolerance_rad);
     result.keys_inserted = true;
     result.inserted = keys.keys_inserted;
     result.max_error_rad = keys.max_error_rad;

@@ -70,8 +70,8 @@ RotationCurve::RotationCurve(const Track& track, Interpolation interpolation, st
   }
 }
 
-const KeyControls& RotationCurve::bezierControlsOf(size_t k) const {
-  CachedControls& slot = bezier_cache_[k % bezier_cache_.size()];
+const KeyControls& RotationCurve::bezierControlsOf(size_t k, CurveCursor& cursor) const {
+  CurveCursor::CachedControls& slot = cursor.bezier_controls_[k % cursor.bezier_controls_.size()];
   if (slot.key != k) {
     slot.controls = bezierKeyControls(track_.times, keys_, k);
     slot.key = k;
@@ -79,36 +79,36 @@ const KeyControls& RotationCurve::bezierControlsOf(size_t k) const {
   return slot.controls;
 }
 
-double RotationCurve::generalTurnBound(size_t k) const {
+double RotationCurve::generalTurnBound(size_t k, CurveCursor& cursor) const {
   if (k + 1 >= keys_.size()) return 0;
   switch (interpolation_) {
     case Interpolation::kStep: return 0;
     case Interpolation::kSlerp:
     case Interpolation::kNlerp: return angularDistanceUpperBound(keys_[k], keys_[k + 1]);
     case Interpolation::kBezier: {
-      if (k - bezier_bounds_begin_ >= bezier_turn_bounds_.size()) {
+      if (k - cursor.bezier_bounds_begin_ >= cursor.bezier_turn_bounds_.size()) {
         // The segments ahead too (resampling moves forward), for the two neighbour rates
         // each window computes again.
         constexpr size_t kAhead = 64;
-        bezierTurnBoundsOf(track_.times, keys_, k, std::min(keys_.size() - 1, k + kAhead), bezier_turn_bounds_);
-        bezier_bounds_begin_ = k;
+        bezierTurnBoundsOf(track_.times, keys_, k, std::min(keys_.size() - 1, k + kAhead), cursor.bezier_turn_bounds_);
+        cursor.bezier_bounds_begin_ = k;
       }
-      const double keys_bound = bezier_turn_bounds_[k - bezier_bounds_begin_];
+      const double keys_bound = cursor.bezier_turn_bounds_[k - cursor.bezier_bounds_begin_];
       if (keys_bound < std::numeric_limits<double>::infinity()) return keys_bound;
-      const Quat& a = bezierControlsOf(k).a;
-      const Quat& b = bezierControlsOf(k + 1).b;
+      const Quat& a = bezierControlsOf(k, cursor).a;
+      const Quat& b = bezierControlsOf(k + 1, cursor).b;
       return angularDistanceUpperBound(keys_[k], a) + angularDistanceUpperBound(a, b) + angularDistanceUpperBound(b, keys_[k + 1]);
     }
     default: return std::numeric_limits<double>::infinity();
   }
 }
 
-bool RotationCurve::narrowSegmentsTurnLess(size_t first, size_t end, double angle) const {
+bool RotationCurve::narrowSegmentsTurnLess(size_t first, size_t end, double angle, CurveCursor& cursor) const {
   const bool bezier = interpolation_ == Interpolation::kBezier;
   if ((!bezier && interpolation_ != Interpolation::kNlerp) || end <= first) return false;
   // Bézier bounds take the neighbours' turns too.
   const size_t from = bezier && first > 0 ? first - 1 : first, to = bezier ? end : end - 1;
-  if (wide_cursor_.anyIn(signs_.wide_segments, from, to)) return false;
+  if (cursor.wide_.anyIn(signs_.wide_segments, from, to)) return false;
   const double each = bezier ? kNarrowBezierSegmentBound : kNarrowSegmentTurnBound;
   if (!(static_cast<double>(end - first) * each * (1 + 1e-9) < angle)) return false;  // with room for rounding
   if (!bezier) return true;
@@ -121,12 +121,12 @@ bool RotationCurve::narrowSegmentsTurnLess(size_t first, size_t end, double angl
   return true;
 }
 
-Quat RotationCurve::at(double t) const {
-  const SegmentPosition p = rotkey::locate(track_.times, t, &hint_);
-  return atSegment(p.segment, p.u);
+Quat RotationCurve::at(double t, CurveCursor& cursor) const {
+  const SegmentPosition p = rotkey::locate(track_.times, t, &cursor.segment_);
+  return atSegment(p.segment, p.u, cursor);
 }
 
-Quat RotationCurve::insideSegment(size_t k, double u) const {
+Quat RotationCurve::insideSegment(size_t k, double u, CurveCursor& cursor) const {
   if (u == 0.0 || k + 1 >= keys_.size()) return quatNormalize(keys_[k]);  // CUBICSPLINE at a key (see atSegment)
   switch (interpolation_) {
     case Interpolation::kStep: return keys_[k];
@@ -139,7 +139,7 @@ Quat RotationCurve::insideSegment(size_t k, double u) const {
       return interpolateInRepresentation(track_.format, p + n * k, p + n * (k + 1), u);
     }
     case Interpolation::kBezier:
-      return bezierPoint(keys_[k], bezierControlsOf(k).a, bezierControlsOf(k + 1).b, keys_[k + 1], u);
+      return bezierPoint(keys_[k], bezierControlsOf(k, cursor).a, bezierControlsOf(k + 1, cursor).b, keys_[k + 1], u);
     case Interpolation::kSquad:
       return squadPoint(keys_[k], squad_controls_[k], squad_controls_[k + 1], keys_[k + 1], u);
     case Interpolation::kCubicSpline: {

@@ -6,7 +6,7 @@ namespace rotkey {
 namespace {
 
 struct Refiner {
-  const RotationCurve& curve;
+  CurveSampler& curve;
   double tolerance;
   SlerpKeys& out;
 
@@ -41,7 +41,7 @@ struct Refiner {
 
 }  // namespace
 
-SlerpKeys refineToSlerp(const RotationCurve& curve, double tolerance_rad) {
+SlerpKeys refineToSlerp(CurveSampler& curve, double tolerance_rad) {
   const Track& track = curve.track();
   SlerpKeys out;
   const size_t n = track.keyCount();

@@ -40,7 +40,7 @@ constexpr double kBetweenChecksEnd = 0.99;
 
 // Slerp between keys is a chain of great-circle arcs: its length, and the largest error of a
 // chord against it, are found at its corners (the input keys), not between them.
-bool piecewiseGeodesic(const RotationCurve& curve) {
+bool piecewiseGeodesic(CurveSampler& curve) {
   const Interpolation i = curve.interpolation();
   const Representation r = curve.track().format.representation;
   return i == Interpolation::kSlerp || i == Interpolation::kStep ||
@@ -48,7 +48,7 @@ bool piecewiseGeodesic(const RotationCurve& curve) {
 }
 
 // Slerp between keys, with no representation of its own in between.
-bool isSlerpChain(const RotationCurve& curve) {
+bool isSlerpChain(CurveSampler& curve) {
   return curve.interpolation() == Interpolation::kSlerp ||
          (curve.interpolation() == Interpolation::kLinear && curve.track().parameters.empty());
 }
@@ -78,7 +78,7 @@ class SlerpPlayback {
 
 // std::lower_bound over the curve's key times, from its locate hint: the grid walks forward,
 // so this is a step or two instead of a search of all keys.
-size_t firstKeyFrom(const RotationCurve& curve, double x) {
+size_t firstKeyFrom(CurveSampler& curve, double x) {
   const std::vector<double>& keys = curve.track().times;
   if (keys.empty() || x <= keys.front()) return 0;
   if (x > keys.back()) return keys.size();
@@ -98,7 +98,7 @@ std::pair<size_t, size_t> keyIndicesInside(const std::vector<double>& keys, doub
 }
 
 // The same as iterators, located from the curve's hint.
-std::pair<std::vector<double>::const_iterator, std::vector<double>::const_iterator> keysInside(const RotationCurve& curve, double t0, double t1) {
+std::pair<std::vector<double>::const_iterator, std::vector<double>::const_iterator> keysInside(CurveSampler& curve, double t0, double t1) {
   const std::vector<double>& keys = curve.track().times;
   const auto [begin, end] = keyIndicesInside(keys, t0, curve.locate(t0), t1, curve.locate(t1));
   return {keys.begin() + static_cast<std::ptrdiff_t>(begin), keys.begin() + static_cast<std::ptrdiff_t>(end)};
@@ -106,7 +106,7 @@ std::pair<std::vector<double>::const_iterator, std::vector<double>::const_iterat
 
 // Whether an input key lies after t0 within its snap, and before t1 within its: such keys are
 // corners of the curve with no check point of their own.
-std::pair<bool, bool> keysSnapInside(const RotationCurve& curve, double t0, double t1) {
+std::pair<bool, bool> keysSnapInside(CurveSampler& curve, double t0, double t1) {
   const std::vector<double>& keys = curve.track().times;
   const auto after_t0 = std::upper_bound(keys.begin(), keys.end(), t0);
   const auto from_t1 = std::lower_bound(after_t0, keys.end(), t1);
@@ -116,7 +116,7 @@ std::pair<bool, bool> keysSnapInside(const RotationCurve& curve, double t0, doub
 // The curve at t0 + (t1 − t0)·j/kArcSamples for j = 1 .. kArcSamples, into `samples`, and the
 // length of the path through q0 (the curve at t0) and them: arcLength of a curve that is not a
 // chain of arcs.
-double sampledArcLength(const RotationCurve& curve, double t0, const Quat& q0, double t1, Quat (&samples)[kArcSamples]) {
+double sampledArcLength(CurveSampler& curve, double t0, const Quat& q0, double t1, Quat (&samples)[kArcSamples]) {
   double arc = 0;
   const Quat* previous = &q0;
   for (int j = 1; j <= kArcSamples; ++j) {
@@ -127,7 +127,7 @@ double sampledArcLength(const RotationCurve& curve, double t0, const Quat& q0, d
   return arc;
 }
 
-double arcLength(const RotationCurve& curve, double t0, double t1) {
+double arcLength(CurveSampler& curve, double t0, double t1) {
   const Quat start = curve.at(t0);
   if (piecewiseGeodesic(curve)) {
     double arc = 0;
@@ -152,7 +152,7 @@ inline size_t segmentsEnd(SegmentPosition first, SegmentPosition last) {
 
 // The sum of the turn bounds of the segments from `first` to `last` (the positions of t0 and t1),
 // or a partial sum once it reaches kMaxSlerpSegmentRad.
-inline double segmentTurnBounds(const RotationCurve& curve, SegmentPosition first, SegmentPosition last) {
+inline double segmentTurnBounds(CurveSampler& curve, SegmentPosition first, SegmentPosition last) {
   const size_t end = segmentsEnd(first, last);
   double bound = 0;
   for (size_t k = first.segment; k < end && bound < kMaxSlerpSegmentRad; ++k) bound += curve.segmentTurnBound(k);
@@ -161,13 +161,13 @@ inline double segmentTurnBounds(const RotationCurve& curve, SegmentPosition firs
 
 // Whether those segments turn less than kMaxSlerpSegmentRad, known from their keys' widths
 // alone (RotationCurve::narrowSegmentsTurnLess): most intervals, without a bound each.
-inline bool narrowTurnsLess(const RotationCurve& curve, SegmentPosition first, SegmentPosition last) {
+inline bool narrowTurnsLess(CurveSampler& curve, SegmentPosition first, SegmentPosition last) {
   return curve.narrowSegmentsTurnLess(first.segment, segmentsEnd(first, last), kMaxSlerpSegmentRad);
 }
 
 // Whether the curve turns kMaxSlerpSegmentRad or more within (t0, t1). Cheap bounds first:
 // almost every interval of real motion turns by a few degrees.
-bool turnsTooFar(const RotationCurve& curve, double t0, double t1) {
+bool turnsTooFar(CurveSampler& curve, double t0, double t1) {
   if (piecewiseGeodesic(curve)) {
     double bound = 0;
     Quat previous = curve.at(t0);
@@ -199,7 +199,7 @@ bool turnsTooFar(const RotationCurve& curve, double t0, double t1) {
 // a grid time one rounding step away is no error. Out of line: inlined into checkPoints, it
 // made GCC split the slerp chains' path of checkPoints in two (3% more instructions with a
 // tolerance).
-[[gnu::noinline]] double curveCheckPoints(const RotationCurve& curve, double t0, const Quat& q0, double t1, const Quat& q1, double slack,
+[[gnu::noinline]] double curveCheckPoints(CurveSampler& curve, double t0, const Quat& q0, double t1, const Quat& q1, double slack,
                                           std::vector<double>& times, std::vector<Quat>& values) {
   // Not a structured binding: place() below captures them, which C++17 does not allow of one.
   const auto inside = keysInside(curve, t0, t1);
@@ -288,7 +288,7 @@ bool turnsTooFar(const RotationCurve& curve, double t0, double t1) {
 // after it (or to t1, before it) are corners too, without points of their own, like every key
 // that snaps: the pieces start at the last of them (end at the first), and the slivers beyond,
 // shorter than the snap, add to the turn only.
-double checkPoints(const RotationCurve& curve, double t0, SegmentPosition p0, const Quat& q0, double t1, SegmentPosition p1, const Quat& q1,
+double checkPoints(CurveSampler& curve, double t0, SegmentPosition p0, const Quat& q0, double t1, SegmentPosition p1, const Quat& q1,
                    double unchecked_arc_squared, double slack, double* excess, std::vector<double>& times, std::vector<Quat>& values) {
   const std::vector<double>& key_times = curve.track().times;
   if (!isSlerpChain(curve) || key_times.empty()) {
@@ -374,7 +374,7 @@ class GridWalk {
 };
 
 // The intended curve at a grid time, its key found from the curve's locate hint.
-Quat sampleGrid(const RotationCurve& curve, double t) {
+Quat sampleGrid(CurveSampler& curve, double t) {
   return curve.at(snapToKey(curve.track().times, firstKeyFrom(curve, t - keySnapSeconds(t)), t));
 }
 
@@ -382,7 +382,7 @@ Quat sampleGrid(const RotationCurve& curve, double t) {
 // nearest the middle. A corner is where such a curve needs a key, and its time is one the
 // input could store: a midpoint rounded to float32 next to a fast turn misses the corner by
 // enough to leave the tolerance unmet.
-double splitTime(const RotationCurve& curve, double t0, double t1) {
+double splitTime(CurveSampler& curve, double t0, double t1) {
   const double middle = t0 + (t1 - t0) / 2;
   if (!piecewiseGeodesic(curve)) return middle;
   const auto [first, last] = keysInside(curve, t0, t1);
@@ -401,11 +401,11 @@ inline void appendKey(double t, const Quat& q, KeySequence& out) {
 }
 
 // Appends the intended curve at grid time t as the next key.
-void appendSample(const RotationCurve& curve, double t, KeySequence& out) { appendKey(t, sampleGrid(curve, t), out); }
+void appendSample(CurveSampler& curve, double t, KeySequence& out) { appendKey(t, sampleGrid(curve, t), out); }
 
 // Appends keys for (t0, t1], splitting where `needs_split` says so.
 template <typename NeedsSplit>
-void appendSplit(const RotationCurve& curve, double t0, double t1, KeySequence& out, int depth, bool float32_times,
+void appendSplit(CurveSampler& curve, double t0, double t1, KeySequence& out, int depth, bool float32_times,
                  const NeedsSplit& needs_split) {
   if (depth < 40 && t1 - t0 > kMinRefineSeconds && needs_split(t0, t1)) {
     double tm = splitTime(curve, t0, t1);
@@ -437,7 +437,7 @@ Interpolation interpolationOf(std::optional<Interpolation> method, const Track& 
 
 // The report's sign flips, and for short-path methods a warning about keys half a turn apart:
 // from the pass that made the curve's signs continuous.
-void reportSigns(const Track& track, const RotationCurve& curve, std::optional<Interpolation> method, ResampleReport& report) {
+void reportSigns(const Track& track, CurveSampler& curve, std::optional<Interpolation> method, ResampleReport& report) {
   const SignReport& signs = curve.signReport();
   report.sign_flips_fixed = signs.flips;
   const Interpolation interpolation = interpolationOf(method, track);
@@ -540,7 +540,7 @@ CheckPlacement checkPlacement(const ResampleOptions& options) {
 // Step keys: a key at each grid time and, with a tolerance, at every input key inside the grid
 // too: a step curve changes only there, and a grid alone would hold each old value until the
 // next grid time.
-void sampleStepKeys(const RotationCurve& curve, const std::vector<double>& grid, const ResampleOptions& options, KeySequence& dense) {
+void sampleStepKeys(CurveSampler& curve, const std::vector<double>& grid, const ResampleOptions& options, KeySequence& dense) {
   const std::vector<double>& key_times = curve.track().times;
   size_t key = options.tolerance_rad ? firstKeyFrom(curve, grid[0]) : key_times.size();
   for (size_t k = 1; k < grid.size(); ++k) {
@@ -554,13 +554,13 @@ void sampleStepKeys(const RotationCurve& curve, const std::vector<double>& grid,
 
 // glTF plays each segment on the short path: a curve turning 180° or more between two keys
 // would be played the other way round, so such segments are split.
-auto tooWide(const RotationCurve& curve) {
+auto tooWide(CurveSampler& curve) {
   return [&curve](double t0, double t1) { return turnsTooFar(curve, t0, t1); };
 }
 
 // A slerp chain without a tolerance, in one pass; only an interval that may turn too far takes
 // the general path.
-void sampleSlerpChain(const RotationCurve& curve, const std::vector<double>& grid, const ResampleOptions& options, KeySequence& dense,
+void sampleSlerpChain(CurveSampler& curve, const std::vector<double>& grid, const ResampleOptions& options, KeySequence& dense,
                       ResampleReport& report) {
   const auto too_wide = tooWide(curve);
   SlerpChain chain(curve.track().times, curve.keys(), &curve.signReport().wide_segments);
@@ -592,7 +592,7 @@ void sampleSlerpChain(const RotationCurve& curve, const std::vector<double>& gri
 // interval overlaps (a bound for any curve, and where turnsTooFar starts for those that are
 // not chains of arcs) and the sample, from one walk over the keys; only an interval the bound
 // does not clear asks turnsTooFar.
-void sampleCurve(const RotationCurve& curve, const std::vector<double>& grid, const ResampleOptions& options, KeySequence& dense,
+void sampleCurve(CurveSampler& curve, const std::vector<double>& grid, const ResampleOptions& options, KeySequence& dense,
                  ResampleReport& report) {
   const auto too_wide = tooWide(curve);
   const std::vector<double>& keys = curve.track().times;
@@ -625,7 +625,7 @@ void sampleCurve(const RotationCurve& curve, const std::vector<double>& grid, co
 // the intervals accepted are kept (`accepted`), with the largest allowance between them.
 class ToleranceRefinement {
  public:
-  ToleranceRefinement(const RotationCurve& curve, const ResampleOptions& options, CheckPlacement placement, AcceptedChecks& accepted)
+  ToleranceRefinement(CurveSampler& curve, const ResampleOptions& options, CheckPlacement placement, AcceptedChecks& accepted)
       : curve_(curve),
         options_(options),
         placement_(placement),
@@ -703,7 +703,7 @@ class ToleranceRefinement {
     return true;
   }
 
-  const RotationCurve& curve_;
+  CurveSampler& curve_;
   const ResampleOptions& options_;
   const CheckPlacement placement_;
   const double limit_;  // the chord squared of the tolerance's margin
@@ -718,7 +718,7 @@ class ToleranceRefinement {
 // The check points of every interval of `dense`, as CheckPoints: the accepted intervals' own
 // (usually all of them, in order), the others' placed again. *excess grows to the largest
 // allowance of the intervals placed here.
-CheckPoints gatherCheckPoints(const RotationCurve& curve, const KeySequence& dense, AcceptedChecks&& accepted, CheckPlacement placement,
+CheckPoints gatherCheckPoints(CurveSampler& curve, const KeySequence& dense, AcceptedChecks&& accepted, CheckPlacement placement,
                               double* excess) {
   CheckPoints checks;
   bool all_accepted = accepted.intervals.size() + 1 == dense.times.size();
@@ -780,8 +780,9 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   report.keys_in = track.keyCount();
   noteGimbalLock(track, rotations, report);  // sign-blind
   const Interpolation interpolation = interpolationOf(options.method, track);
-  const RotationCurve curve = continuous_signs ? RotationCurve(track, interpolation, std::move(rotations), std::move(*continuous_signs))
-                                               : RotationCurve(track, interpolation, std::move(rotations));
+  const RotationCurve intended = continuous_signs ? RotationCurve(track, interpolation, std::move(rotations), std::move(*continuous_signs))
+                                                  : RotationCurve(track, interpolation, std::move(rotations));
+  CurveSampler curve(intended);
   reportSigns(track, curve, options.method, report);
 
   const bool step = curve.interpolation() == Interpolation::kStep;
@@ -857,8 +858,9 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   result.times = std::move(keys.times);
   result.rotations = std::move(keys.values);
   const bool slerp_played = result.interpolation == Interpolation::kSlerp;
-  std::optional<RotationCurve> played;  // a curve copies the keys: only when measuring step keys
-  if (measuring && !slerp_played) played.emplace(result);
+  std::optional<RotationCurve> played_curve;  // a curve copies the keys: only when measuring step keys
+  std::optional<CurveSampler> played;
+  if (measuring && !slerp_played) played.emplace(played_curve.emplace(result));
   SlerpPlayback played_slerp(result);
   auto measure = [&](double t, const Quat& intended_value) {
     const double e = angleFromChordSquared(chordSquared(slerp_played ? played_slerp.at(t) : played->at(t), intended_value));

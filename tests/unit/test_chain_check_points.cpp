@@ -30,7 +30,8 @@ constexpr double kLimit = 1e-4;  // a chordSquared, about 1.1° of rotation
 
 TEST(ChainIntervals, AcceptsAnIntervalClearOfSnapsWithItsCornersAsPoints) {
   const Track track = turningTrack({0, 0.25, 0.5, 0.75, 1.0}, 0.01);
-  const RotationCurve curve(track);
+  const RotationCurve played(track);
+  CurveSampler curve(played);
   const std::vector<Quat>& keys = curve.keys();
   {
     ChainIntervals chain(curve, kLimit, 1.0);  // no piece gets a middle
@@ -64,7 +65,8 @@ TEST(ChainIntervals, AcceptsAnIntervalClearOfSnapsWithItsCornersAsPoints) {
 // turns near 180°) is declined, with nothing appended.
 TEST(ChainIntervals, DeclinesWhatTheGeneralPathMustDecide) {
   const auto declines = [](const Track& track, double t0, double t1, double limit = kLimit) {
-    const RotationCurve curve(track);
+    const RotationCurve played(track);
+    CurveSampler curve(played);
     ChainIntervals chain(curve, limit, 1.0);
     std::vector<double> times{-1.0};
     std::vector<Quat> values{Quat(1, 0, 0, 0)};
@@ -105,7 +107,8 @@ TEST(ChainIntervals, AcceptsARunOfIntervalsUpToTheFirstItDeclines) {
     keys.push_back(k <= 5 ? turn : quatMultiply(aboutAxis(Vec3(1, 0, 0), 0.1), turn));
   }
   const Track track = slerpTrack(times, keys);
-  const RotationCurve curve(track);
+  const RotationCurve played(track);
+  CurveSampler curve(played);
   const std::vector<double> grid = {0, 0.5, 1.0, 1.5, 2.0};
 
   ChainIntervals one_by_one(curve, kLimit, 1.0);

@@ -336,7 +336,8 @@ TEST(Bezier, ACurveBoundsItsSegmentsAsTheKeysDoAllAtOnce) {
   }
   // Asked forward, backward and at random, the curve's bound is the keys' (where it is finite).
   const Track track = rotationTrack(c.times, c.keys, Interpolation::kBezier);
-  const RotationCurve curve(track);
+  const RotationCurve played(track);
+  CurveSampler curve(played);
   std::vector<size_t> order;
   for (size_t k = 0; k < all.size(); ++k) order.push_back(k);
   for (size_t k = all.size(); k-- > 0;) order.push_back(k);
@@ -356,7 +357,8 @@ TEST(Bezier, NarrowSegmentsTurnLessOnlyWhereTheirBoundsDo) {
   const std::vector<double> bounds = bezierTurnBoundsFromKeys(c.times, c.keys);
   for (Interpolation interpolation : {Interpolation::kBezier, Interpolation::kNlerp}) {
     const Track track = rotationTrack(c.times, c.keys, interpolation);
-    const RotationCurve curve(track);
+    const RotationCurve played(track);
+    CurveSampler curve(played);
     size_t shown = 0, not_shown = 0;
     for (double angle : {kMaxSlerpSegmentRad, 2.0, 1.1, 0.7}) {
       for (size_t length = 1; length <= 5; ++length) {
@@ -379,7 +381,8 @@ TEST(Bezier, NarrowSegmentsTurnLessOnlyWhereTheirBoundsDo) {
   }
   // Other curves: not known.
   const Track track = rotationTrack(c.times, c.keys, Interpolation::kSquad);
-  EXPECT_FALSE(RotationCurve(track).narrowSegmentsTurnLess(20, 21, kMaxSlerpSegmentRad));
+  const RotationCurve curve(track);
+  EXPECT_FALSE(CurveSampler(curve).narrowSegmentsTurnLess(20, 21, kMaxSlerpSegmentRad));
 }
 
 TEST(Bezier, ACurveComputesControlsAsItNeedsThemInAnyOrder) {

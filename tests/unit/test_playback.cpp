@@ -97,8 +97,9 @@ TEST(Refine, EulerLinearKeysBecomeSlerpKeysWithinTolerance) {
   // 0° -> 270° about X in one segment, per angle: slerp alone would go 90° the other way.
   const Track track = eulerTrack({0, 1, 2}, {{0, 0, 0}, {0, 270, 0}, {40, 300, 10}}, Interpolation::kLinear);
   const RotationCurve curve(track);
+  CurveSampler sampler(curve);
   const double tolerance = 0.01 * kDeg;
-  const SlerpKeys keys = refineToSlerp(curve, tolerance);
+  const SlerpKeys keys = refineToSlerp(sampler, tolerance);
   EXPECT_GT(keys.keys_inserted, 0);
   Track played;
   played.times = keys.times;
