@@ -1,6 +1,6 @@
 // The check points of slerp chains, where the tolerance refinement compares a grid interval's
 // chord with the curve: the keys inside the interval (the chain's corners) and the middles of
-// the arcs between them. ChainPoints walks an interval's pieces for the refinement's general path
+// the arcs between them. ChainPoints walks an interval's arcs for the refinement's general path
 // (checkPoints in resample.cpp) and for ChainIntervals, its common case without searches.
 #pragma once
 
@@ -14,53 +14,54 @@
 
 namespace rotkey {
 
-// The check points of a slerp chain walked piece by piece from (t0, q0), appended to `times`
-// and `values`: each piece (one great-circle arc) gets its middle, the normalised sum of its
+// The check points of a slerp chain walked arc by arc from (t0, q0), appended to `times` and
+// `values`: each great-circle arc between two keys gets its middle, the normalised sum of its
 // ends (slerp at half the arc, without its trigonometry), unless its chord squared is at most
 // `unchecked_arc_squared` (checked against a tolerance, its ends bound it: see
-// arcNeedsMiddleCheck); each corner, a key, is a point itself. A piece turns at most π times
-// its chord, so the walk bounds the turn: π Σ chord ≤ π √(n Σ chord²) over n pieces and
-// slivers, no root a piece.
+// arcNeedsMiddleCheck); each key, where the chain turns a corner, is a point itself. Keys that
+// snap to an end of the interval (keySnapSeconds) get no points: their short arcs add to the
+// turn only. An arc turns at most π times its chord, so the walk bounds the turn:
+// π Σ chord ≤ π √(n Σ chord²) over its n arcs, no root an arc.
 class ChainPoints {
  public:
   ChainPoints(double t0, const Quat& q0, double unchecked_arc_squared, std::vector<double>& times, std::vector<Quat>& values)
       : previous_(&q0), previous_time_(t0), unchecked_arc_squared_(unchecked_arc_squared), times_(times), values_(values) {}
 
   // To a key that snaps to an end: it adds to the turn only.
-  void sliver(double t, const Quat& q) {
+  void toSnappedKey(double t, const Quat& q) {
     squaredChordTo(q);
     moveTo(t, q);
   }
-  // To the end of a piece (q must outlive the walk).
-  void piece(double t, const Quat& q) {
+  // To the end of an arc, with its middle (q must outlive the walk).
+  void toArcEnd(double t, const Quat& q) {
     if (!(squaredChordTo(q) <= unchecked_arc_squared_)) {
       times_.push_back(0.5 * (previous_time_ + t));
       values_.push_back(quatNormalize(*previous_ + q));
     }
     moveTo(t, q);
   }
-  // To a corner: a piece, then the key.
-  void corner(double t, const Quat& q) {
-    piece(t, q);
+  // To a key: an arc, then the key itself.
+  void toKey(double t, const Quat& q) {
+    toArcEnd(t, q);
     times_.push_back(t);
     values_.push_back(q);
   }
-  // The turn to q, the end, from a sliver.
-  void lastSliver(const Quat& q) { squaredChordTo(q); }
-  double turnBound() const { return kPi * std::sqrt(pieces_ * chords_squared_); }
-  // The pieces and slivers walked, and the chords squared of the first and the last.
-  int pieces() const { return pieces_; }
+  // The turn to q, the end, from a snapped key.
+  void toEndPastSnappedKeys(const Quat& q) { squaredChordTo(q); }
+  double turnBound() const { return kPi * std::sqrt(arcs_ * chords_squared_); }
+  // The arcs walked (snapped ones too), and the chords squared of the first and the last.
+  int arcs() const { return arcs_; }
   double firstChordSquared() const { return first_chord_squared_; }
   double lastChordSquared() const { return last_chord_squared_; }
   // Whether turnBound() is below `angle` by more than its rounding, without the root.
-  bool turnsLessThan(double angle) const { return pieces_ * chords_squared_ < (angle / kPi) * (angle / kPi) * (1 - 1e-12); }
+  bool turnsLessThan(double angle) const { return arcs_ * chords_squared_ < (angle / kPi) * (angle / kPi) * (1 - 1e-12); }
 
  private:
   double squaredChordTo(const Quat& next) {
     const Quat difference = *previous_ - next;
     const double chord_squared = quatDot(difference, difference);
     chords_squared_ += chord_squared;
-    if (pieces_++ == 0) first_chord_squared_ = chord_squared;
+    if (arcs_++ == 0) first_chord_squared_ = chord_squared;
     last_chord_squared_ = chord_squared;
     return chord_squared;
   }
@@ -75,7 +76,7 @@ class ChainPoints {
   std::vector<double>& times_;
   std::vector<Quat>& values_;
   double chords_squared_ = 0;
-  int pieces_ = 0;
+  int arcs_ = 0;
   double first_chord_squared_ = 0, last_chord_squared_ = 0;
 };
 

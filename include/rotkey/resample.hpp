@@ -82,13 +82,13 @@ struct ResampledTrack {
 // by kMaxSlerpSegmentRad or more between neighbours, then (with a tolerance) keys inserted
 // until LINEAR playback is within it at every check point and reduced (reduce.hpp). The report
 // measures the output against the intended curve at every dense key and check point: for a
-// chain of arcs its corners and the middles of its pieces, for other curves seven or more
+// chain of arcs its keys and the middles of its arcs, for other curves seven or more
 // evenly spaced points an interval and the input keys. Translation, scale and weights are
 // sampled with their own interpolation and written linear (step stays step).
 ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid, const ResampleOptions& options);
 // The track resampleTrack makes of `track` with `method`, without keys: what a writer needs of
 // it before the keys are made.
-Track resampledShape(const Track& track, std::optional<Interpolation> method);
+Track resampledTrackWithoutKeys(const Track& track, std::optional<Interpolation> method);
 // The same for a track done with once resampled: its rotations become the curve's keys, made
 // sign-continuous where they are instead of in a copy. `track` keeps its other members and
 // loses its rotations. `continuous_signs`: given when a reader made the (LINEAR or STEP)

@@ -186,7 +186,7 @@ std::unique_ptr<io::GltfStreamWriter> gltfWriter(const ResampleArguments& args, 
   Clip shapes;
   std::vector<std::shared_ptr<const std::vector<float>>> times;
   for (const Track& track : tracks) {
-    shapes.tracks.push_back(resampledShape(track, request.options.method));
+    shapes.tracks.push_back(resampledTrackWithoutKeys(track, request.options.method));
     times.push_back(shared_times.at(animationKey(track)).floats);
   }
   return std::make_unique<io::GltfStreamWriter>(std::move(input.asset), options, shapes, times);

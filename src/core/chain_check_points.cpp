@@ -28,8 +28,8 @@ bool ChainIntervals::accept(double t0, const Quat& start, double t1, std::vector
                                   : curve_.atSegment(before_t1, (t1 - key_times[before_t1]) / (key_times[from_t1] - key_times[before_t1]));
   const size_t begin = times.size();
   ChainPoints points(t0, start, unchecked_arc_squared_, times, values);
-  for (size_t k = after_t0_; k < from_t1; ++k) points.corner(key_times[k], keys[k]);
-  points.piece(t1, *end);
+  for (size_t k = after_t0_; k < from_t1; ++k) points.toKey(key_times[k], keys[k]);
+  points.toArcEnd(t1, *end);
   bool within = points.turnsLessThan(kMaxSlerpSegmentRad);
   if (within && !lineKeepsWithin(start, *end, t0, t1, times, values, begin, points)) {
     const Chord chord(start, *end, t0, t1);
@@ -61,8 +61,8 @@ bool ChainIntervals::lineKeepsWithin(const Quat& start, const Quat& end, double 
   const ChordLine line(start, end, t0, t1);
   if (!line.usable()) return false;
   // The common interval, one corner and no middles: the corner's distances from the ends are
-  // the chords of the two pieces.
-  if (points.pieces() == 2 && times.size() == begin + 1) {
+  // the chords of the two arcs.
+  if (points.arcs() == 2 && times.size() == begin + 1) {
     return line.withinByDistances(times[begin], points.firstChordSquared(), points.lastChordSquared(), line_limit_);
   }
   for (size_t c = begin; c < times.size(); ++c) {

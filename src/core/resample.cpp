@@ -189,11 +189,11 @@ bool turnsTooFar(CurveSampler& curve, double t0, double t1) {
 // the curve's values there, appended to `times` and `values`; q0 and q1 are the curve at t0 and
 // t1. Returns how much farther than at its points and ends a chord can be from the curve
 // between them (an R⁴ distance, CheckSpacing). A chain of arcs (linear matrix keys, steps) is
-// checked at its corners and the middle of every piece (two constant-speed great-circle
-// motions part by an amount that is, to second order, linear in time on each piece, so the
-// largest error is at a piece end): 0. Other curves are checked at kMinChecksPerInterval
+// checked at its corners and the middle of every arc (two constant-speed great-circle
+// motions part by an amount that is, to second order, linear in time on each arc, so the
+// largest error is at an arc's end): 0. Other curves are checked at kMinChecksPerInterval
 // points or more (no more than kMaxCheckSpacingRad of turn apart), every input key, and the
-// middle of every piece between keys that has no other point; where that leaves more than
+// middle of every segment between keys that has no other point; where that leaves more than
 // `slack` between them, at as many more evenly spaced points as bring it below (up to
 // kMaxChecksPerInterval). Step curves are not checked at their own keys: there they jump, and
 // a grid time one rounding step away is no error. Out of line: inlined into checkPoints, it
@@ -227,36 +227,36 @@ bool turnsTooFar(CurveSampler& curve, double t0, double t1) {
   thread_local std::vector<unsigned char> bends;
   bends.clear();
   const std::pair<bool, bool> snaps_inside = keysSnapInside(curve, t0, t1);
-  // Evenly spaced points merged with the input keys inside, and the middle of a piece between
+  // Evenly spaced points merged with the input keys inside, and the middle of a segment between
   // keys that holds none: the curve is smooth between keys, and the second differences that
-  // estimate its acceleration then see every piece from inside. At kArcSamples − 1 points, the
+  // estimate its acceleration then see every segment from inside. At kArcSamples − 1 points, the
   // even ones are the arc's samples (the same times, by the same expression): most intervals
   // of smooth motion, and half the curve's evaluations.
   const auto place = [&](int count) {
     auto key = first;
-    double piece_start = t0;
-    bool piece_has_point = false;
+    double segment_start = t0;
+    bool segment_has_point = false;
     const auto add_middle = [&](double end) {
-      const double middle = 0.5 * (piece_start + end);
+      const double middle = 0.5 * (segment_start + end);
       add(middle, curve.at(middle));
       bends.push_back(0);
     };
     const auto add_key = [&](double k) {
-      if (!piece_has_point) add_middle(k);
+      if (!segment_has_point) add_middle(k);
       add(k, curve.at(k));
       bends.push_back(1);
-      piece_start = k;
-      piece_has_point = false;
+      segment_start = k;
+      segment_has_point = false;
     };
     for (int j = 1; j <= count; ++j) {
       const double t = t0 + (t1 - t0) * j / (count + 1);
       for (; key != last && *key < t; ++key) add_key(*key);
       add(t, count + 1 == kArcSamples ? samples[j - 1] : curve.at(t));
       bends.push_back(0);
-      piece_has_point = true;
+      segment_has_point = true;
     }
     for (; key != last; ++key) add_key(*key);
-    if (!piece_has_point) add_middle(t1);
+    if (!segment_has_point) add_middle(t1);
     // A key that snaps to an end is a corner between it and its neighbour.
     if (snaps_inside.first) bends.front() = 1;
     if (snaps_inside.second) bends.back() = 1;
@@ -286,8 +286,8 @@ bool turnsTooFar(CurveSampler& curve, double t0, double t1) {
 //
 // On a slerp chain the corners are the keys strictly inside. Keys that snap to t0 but come
 // after it (or to t1, before it) are corners too, without points of their own, like every key
-// that snaps: the pieces start at the last of them (end at the first), and the slivers beyond,
-// shorter than the snap, add to the turn only.
+// that snaps: the arcs with points start at the last of them (end at the first), and the short
+// arcs beyond add to the turn only.
 double checkPoints(CurveSampler& curve, double t0, SegmentPosition p0, const Quat& q0, double t1, SegmentPosition p1, const Quat& q1,
                    double unchecked_arc_squared, double slack, double* excess, std::vector<double>& times, std::vector<Quat>& values) {
   const std::vector<double>& key_times = curve.track().times;
@@ -308,14 +308,14 @@ double checkPoints(CurveSampler& curve, double t0, SegmentPosition p0, const Qua
     end = std::max(begin, std::min(inside_end, from_t1));
   }
   ChainPoints points(t0, q0, unchecked_arc_squared, times, values);
-  for (size_t k = after_t0; k < begin; ++k) points.sliver(key_times[k], keys[k]);
-  for (size_t k = begin; k < end; ++k) points.corner(key_times[k], keys[k]);
+  for (size_t k = after_t0; k < begin; ++k) points.toSnappedKey(key_times[k], keys[k]);
+  for (size_t k = begin; k < end; ++k) points.toKey(key_times[k], keys[k]);
   if (end < from_t1) {
-    points.piece(key_times[end], keys[end]);
-    for (size_t k = end + 1; k < from_t1; ++k) points.sliver(key_times[k], keys[k]);
-    points.lastSliver(q1);
+    points.toArcEnd(key_times[end], keys[end]);
+    for (size_t k = end + 1; k < from_t1; ++k) points.toSnappedKey(key_times[k], keys[k]);
+    points.toEndPastSnappedKeys(q1);
   } else {
-    points.piece(t1, q1);
+    points.toArcEnd(t1, q1);
   }
   return points.turnBound();
 }
@@ -452,7 +452,7 @@ ResampledTrack resampleValues(const Track& track, const std::vector<double>& gri
   ResampledTrack out;
   Track intended = track;
   if (options.method == Interpolation::kStep) intended.interpolation = Interpolation::kStep;
-  out.track = resampledShape(track, options.method);
+  out.track = resampledTrackWithoutKeys(track, options.method);
   Track& t = out.track;
   t.times = grid;
   t.values.assign(grid.size() * track.width, 0.0);
@@ -519,7 +519,7 @@ struct AcceptedChecks {
   std::vector<Quat> values;
 };
 
-// How check points are placed: checkPoints' pieces with a chord squared up to
+// How check points are placed: checkPoints' arcs with a chord squared up to
 // `unchecked_arc_squared` get no middle point (with a tolerance, their ends bound them), and
 // curveCheckPoints keeps its allowance between points within `slack` (an R⁴ distance).
 struct CheckPlacement {
@@ -569,7 +569,7 @@ void sampleSlerpChain(CurveSampler& curve, const std::vector<double>& grid, cons
   // sample the chain reaches turning less than 179° (mayTurn() false: its bound is an upper
   // bound) is less than 90° from it on the unit sphere of quaternions, their dot product
   // positive: matchSign would keep it, so it is appended as it is. A split may have left its
-  // last key negated (a piece it could not split below 179°).
+  // last key negated (an interval it could not split below 179°).
   bool keys_sign = true;
   for (size_t k = 1; k < grid.size(); ++k) {
     const Quat q = chain.at(grid[k]);
@@ -854,7 +854,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
 
   // Measure: what a glTF player will show, against the intended curve at every dense key and
   // every check point.
-  Track result = resampledShape(track, options.method);  // step or slerp, as `step` says
+  Track result = resampledTrackWithoutKeys(track, options.method);  // step or slerp, as `step` says
   result.times = std::move(keys.times);
   result.rotations = std::move(keys.values);
   const bool slerp_played = result.interpolation == Interpolation::kSlerp;
@@ -887,7 +887,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
 
 }  // namespace
 
-Track resampledShape(const Track& track, std::optional<Interpolation> method) {
+Track resampledTrackWithoutKeys(const Track& track, std::optional<Interpolation> method) {
   Track shape = emptyLike(track);
   if (track.path == Path::kRotation) {
     shape.format = RotationFormat{Representation::kQuaternion, {}};

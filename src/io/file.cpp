@@ -37,7 +37,7 @@ bool writeAll(int fd, const char* bytes, size_t size) {
 bool writeAll(int fd, const OutputFile& file) {
   if (!writeAll(fd, file.bytes.data(), file.bytes.size())) return false;
   for (const SharedBytes& piece : file.tail) {
-    if (piece.isPlace()) {  // only PendingOutputs fills places
+    if (piece.isReserved()) {  // only PendingOutputs fills places
       errno = EINVAL;
       return false;
     }
@@ -243,11 +243,11 @@ void PageRelease::addAround(const unsigned char* at) {
   add(base_ + offset, base_ + std::min(size_, offset + kFolioBytes));
 }
 
-void SharedBytes::doneAround(const unsigned char* at) const {
+void SharedBytes::dropPagesAround(const unsigned char* at) const {
   if (release_ != nullptr) release_->addAround(at);
 }
 
-void SharedBytes::doneWith(const unsigned char* begin, size_t size) const {
+void SharedBytes::dropPages(const unsigned char* begin, size_t size) const {
   if (release_ != nullptr) release_->add(begin, begin + size);  // anonymous memory would come back as zeros
 }
 
@@ -319,7 +319,7 @@ Status PendingOutputs::layOut(size_t file, const OutputFile& laid_out, const std
   for (size_t p = 0; ok && p < laid_out.tail.size(); ++p) {
     const SharedBytes& piece = laid_out.tail[p];
     const bool there = written(p, offset);
-    if (piece.isPlace() && !there) return outputError(out.path, "internal: a part was never written");
+    if (piece.isReserved() && !there) return outputError(out.path, "internal: a part was never written");
     if (!there) ok = writeAllAt(out.fd, reinterpret_cast<const char*>(piece.data()), piece.size(), offset);
     offset += piece.size();
   }

@@ -43,14 +43,14 @@ struct AccessorValues {
   uint64_t stride = 0;                    // bytes from one element of `floats` to the next
   const SharedBytes* buffer = nullptr;    // where `floats` lie
 
-  // The caller has what it needs of the elements: see SharedBytes::doneWith.
-  void doneWith() const {
-    if (floats != nullptr) buffer->doneWith(floats, (count - 1) * stride + sizeof(float) * components);
+  // The caller has what it needs of the elements: see SharedBytes::dropPages.
+  void dropPages() const {
+    if (floats != nullptr) buffer->dropPages(floats, (count - 1) * stride + sizeof(float) * components);
   }
 
-  // The caller has what it needs of element k, and of no other yet: see SharedBytes::doneAround.
+  // The caller has what it needs of element k, and of no other yet: see SharedBytes::dropPagesAround.
   void doneWithElement(size_t k) const {
-    if (floats != nullptr) buffer->doneAround(floats + k * stride);
+    if (floats != nullptr) buffer->dropPagesAround(floats + k * stride);
   }
 
   // Element k's components into out[0..components).

@@ -24,8 +24,8 @@ struct GltfKeys {
   std::shared_ptr<const std::vector<float>> times;
   std::vector<float> values;
   // Instead of values: how many floats of them the layout leaves room for, to be written into
-  // the output file later (SharedBytes::placeFor).
-  size_t values_later = 0;
+  // the output file later (SharedBytes::reserved).
+  size_t reserved_values = 0;
   // hashGltfTimes(*times), where the encoder made the times (and had them in cache); else 0.
   uint64_t times_hash = 0;
 };
@@ -42,7 +42,7 @@ struct GltfLayout {
   std::vector<SharedBytes> binary;     // each piece 4-byte aligned; the last pads the buffer
   uint64_t binary_bytes = 0;           // their sum (the buffer's byteLength)
   std::string binary_path;             // the GLB, or the .bin beside a .gltf; empty when embedded
-  // Per track, when its values are later (GltfKeys::values_later): the piece left for them.
+  // Per track, when its values are later (GltfKeys::reserved_values): the piece left for them.
   std::vector<std::optional<size_t>> later_pieces;
 };
 

@@ -354,7 +354,7 @@ class AnimationReader {
   }
 
   // The output half of readSampler, for a track whose times are read.
-  // `done_with_values`: tell the buffer the values are read (see AccessorValues::doneWith).
+  // `done_with_values`: tell the buffer the values are read (see AccessorValues::dropPages).
   // `continuous_signs`: see readDeferredKeys.
   Status readValues(const json& sampler, const std::string& where, Track& track, bool done_with_values = false,
                     std::optional<SignReport>* continuous_signs = nullptr) {
@@ -386,7 +386,7 @@ class AnimationReader {
       std::optional<ContinuousSigns> signs;
       if (continuous_signs != nullptr) signs.emplace(keys);
       Status read = readRotations(output.value(), where, track, signs ? &*signs : nullptr);
-      if (read.ok() && done_with_values) output.value().doneWith();
+      if (read.ok() && done_with_values) output.value().dropPages();
       if (read.ok() && signs) *continuous_signs = std::move(*signs).report();
       return read;
     }
@@ -566,7 +566,7 @@ Status readDeferredKeys(const GltfAsset& asset, Track& track, std::optional<Sign
   if (!times.ok()) return times.status();
   Status read = AnimationReader::readTimes(times.value(), where, track);
   if (!read.ok()) return read;
-  times.value().doneWith();
+  times.value().dropPages();
   Clip unused_clip;
   std::vector<GltfAsset::PassThrough> unused_pass_through;
   AnimationReader reader(asset, unused_clip, unused_pass_through, false);

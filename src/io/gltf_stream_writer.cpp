@@ -38,7 +38,7 @@ std::optional<Plan> planLayout(const Clip& shapes, const std::vector<std::shared
   std::vector<GltfKeys> keys(shapes.tracks.size());
   for (size_t n = 0; n < shapes.tracks.size(); ++n) {
     keys[n].times = times[n];
-    keys[n].values_later = times[n]->size() * static_cast<size_t>(shapes.tracks[n].valueWidth());
+    keys[n].reserved_values = times[n]->size() * static_cast<size_t>(shapes.tracks[n].valueWidth());
   }
   Plan plan;
   // The asset is not handed over: its buffers are still to be read.
@@ -133,11 +133,11 @@ class GltfStreamWriter::Ahead {
     const auto placed = [&](size_t p, uint64_t offset) {
       const SharedBytes& piece = out.tail[p];
       auto it = written.find(offset - base_);
-      return it != written.end() && it->second.second == piece.size() && it->second.first == (piece.isPlace() ? nullptr : piece.data());
+      return it != written.end() && it->second.second == piece.size() && it->second.first == (piece.isReserved() ? nullptr : piece.data());
     };
     uint64_t offset = out.bytes.size();
     for (size_t p = 0; p < out.tail.size(); offset += out.tail[p++].size()) {
-      if (out.tail[p].isPlace() && !placed(p, offset)) return false;
+      if (out.tail[p].isReserved() && !placed(p, offset)) return false;
     }
     if (Status laid = file_->layOut(0, out, placed); !laid.ok()) return laid;
     std::vector<OutputFile> rest(files.begin() + 1, files.end());  // a .gltf beside its .bin
@@ -148,14 +148,14 @@ class GltfStreamWriter::Ahead {
   }
 
   // Every track's keys, values read back from the file.
-  Result<std::vector<GltfKeys>> takeBack() const {
+  Result<std::vector<GltfKeys>> readBackValues() const {
     std::vector<GltfKeys> keys = laterKeys();
     for (size_t n = 0; n < keys.size(); ++n) {
       Result<std::vector<unsigned char>> bytes = file_->readAt(0, base_ + written_[n].values, written_[n].floats * sizeof(float));
       if (!bytes.ok()) return bytes.status();
       keys[n].values.resize(written_[n].floats);
       std::memcpy(keys[n].values.data(), bytes.value().data(), bytes.value().size());
-      keys[n].values_later = 0;
+      keys[n].reserved_values = 0;
     }
     return keys;
   }
@@ -220,7 +220,7 @@ class GltfStreamWriter::Ahead {
     for (size_t n = 0; n < keys_.size(); ++n) {
       later[n].times = keys_[n].times;
       later[n].times_hash = keys_[n].times_hash;
-      later[n].values_later = written_[n].floats;
+      later[n].reserved_values = written_[n].floats;
     }
     return later;
   }
@@ -288,7 +288,7 @@ Result<GltfStreamWriter::Written> GltfStreamWriter::finish(const Clip& tracks, c
     Result<bool> committed = ahead_->commit(tracks, base_.get(), options_, more, warnings);
     if (!committed.ok()) return committed.status();
     if (committed.value()) return Written::kWhileTheChannelsCame;
-    Result<std::vector<GltfKeys>> taken = ahead_->takeBack();
+    Result<std::vector<GltfKeys>> taken = ahead_->readBackValues();
     if (!taken.ok()) return taken.status();
     keys_ = std::move(taken).value();
     ahead_.reset();  // and its temporary

@@ -406,13 +406,13 @@ class Writer {
         const int components = track->path == Path::kRotation ? 4 : (track->path == Path::kWeights ? 1 : 3);
         const size_t track_index = static_cast<size_t>(track - clip_.tracks.data());
         size_t output = 0;
-        if (keys.value().values_later > 0) {
+        if (keys.value().reserved_values > 0) {
           // Its binary is a file of its own (or the GLB's tail), written as pieces, unless embedded.
           if (!binaryIsAFile()) {
             return Status{Code::kUsage, "", "internal: later values for an output whose binary is not written as pieces"};
           }
-          const size_t floats = keys.value().values_later;
-          output = addFloatAccessor(SharedBytes::placeFor(floats * sizeof(float)), floats, components, type);
+          const size_t floats = keys.value().reserved_values;
+          output = addFloatAccessor(SharedBytes::reserved(floats * sizeof(float)), floats, components, type);
           later_pieces_[track_index] = binary_.lastPiece();
         } else {
           auto values = std::make_shared<const std::vector<float>>(std::move(keys.value().values));

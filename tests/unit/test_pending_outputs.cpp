@@ -46,7 +46,7 @@ class PendingOutputsTest : public ::testing::Test {
 
   // "head", then a piece, a place of 5 bytes, a piece and a place of 3.
   OutputFile withPlaces(const std::string& name) const {
-    return {(folder_ / name).string(), "head", {bytesOf("abc"), SharedBytes::placeFor(5), bytesOf("xy"), SharedBytes::placeFor(3)}};
+    return {(folder_ / name).string(), "head", {bytesOf("abc"), SharedBytes::reserved(5), bytesOf("xy"), SharedBytes::reserved(3)}};
   }
   fs::path folder_;
 };

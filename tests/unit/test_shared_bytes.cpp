@@ -113,12 +113,12 @@ TEST(SharedBytes, AMappedFileReadsTheSameAfterItsPagesWent) {
   ASSERT_EQ(bytes.size(), contents.size());
   const unsigned char* base = bytes.data();
   ASSERT_EQ(std::memcmp(base, contents.data(), contents.size()), 0);
-  bytes.view(0, size_t(20) << 20).doneWith(base, size_t(20) << 20);
+  bytes.view(0, size_t(20) << 20).dropPages(base, size_t(20) << 20);
   EXPECT_FALSE(resident(base + (size_t(10) << 20)));
   EXPECT_EQ(std::memcmp(base, contents.data(), contents.size()), 0);
   // Reads around single bytes, block by block (8 blocks fill a batch): from the mapping's start.
   const size_t block = PageRelease::kFolioBytes;
-  for (size_t b = 10; b < 18; ++b) bytes.doneAround(base + b * block + 12345);
+  for (size_t b = 10; b < 18; ++b) bytes.dropPagesAround(base + b * block + 12345);
   EXPECT_FALSE(resident(base + 10 * block));
   EXPECT_FALSE(resident(base + 18 * block - 1));
   EXPECT_EQ(std::memcmp(base, contents.data(), contents.size()), 0);

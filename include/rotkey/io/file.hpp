@@ -27,7 +27,7 @@ struct OutputFile {
   std::string path;
   std::string bytes;
   // Written after bytes, piece by piece: a GLB's BIN chunk, as the encoded keys it is made of.
-  // Only PendingOutputs takes pieces that are places for later bytes (SharedBytes::placeFor).
+  // Only PendingOutputs takes pieces that are places for later bytes (SharedBytes::reserved).
   std::vector<SharedBytes> tail = {};
 };
 
@@ -62,7 +62,7 @@ class PendingOutputs {
   Result<std::vector<unsigned char>> readAt(size_t file, uint64_t offset, size_t size) const;
   // Gives file `file` the layout `laid_out` (its path is not looked at): writes its bytes and
   // every tail piece but those `written(piece, offset)` says are in the file at that offset
-  // already, as every place (SharedBytes::placeFor) must be. Errors: kOutputFailed, also for
+  // already, as every place (SharedBytes::reserved) must be. Errors: kOutputFailed, also for
   // a place not written.
   Status layOut(size_t file, const OutputFile& laid_out, const std::function<bool(size_t, uint64_t)>& written);
   // Writes `more` as writeOutputs does, then renames every temporary into place. Errors:

@@ -49,26 +49,26 @@ class SharedBytes {
     owner_ = std::move(owned);
   }
   // `release`: given when the bytes are a read-only mapping of a file, which the kernel can
-  // read again; it takes what doneWith() is told.
+  // read again; it takes what dropPages() is told.
   SharedBytes(std::shared_ptr<const void> owner, const unsigned char* data, size_t size, std::shared_ptr<PageRelease> release = nullptr)
       : owner_(std::move(owner)), data_(data), size_(size), release_(std::move(release)) {}
 
   // A place for `size` bytes that come later (PendingOutputs): it has no data.
-  static SharedBytes placeFor(size_t size) { return {nullptr, nullptr, size}; }
+  static SharedBytes reserved(size_t size) { return {nullptr, nullptr, size}; }
 
   const unsigned char* data() const { return data_; }
   size_t size() const { return size_; }
-  bool isPlace() const { return data_ == nullptr && size_ > 0; }
+  bool isReserved() const { return data_ == nullptr && size_ > 0; }
   // [offset, offset + size), which the caller has checked lies inside.
   SharedBytes view(size_t offset, size_t size) const { return {owner_, data_ + offset, size, release_}; }
   // Says [begin, begin + size) is read for now: of a mapped file, the whole pages inside leave
   // the process's memory (a later read maps them again from the page cache, unchanged), in
   // batches (PageRelease), so a big input is not held whole while its channels are worked
   // through. Otherwise nothing.
-  void doneWith(const unsigned char* begin, size_t size) const;
+  void dropPages(const unsigned char* begin, size_t size) const;
   // Says the caller read a few bytes at `at` and is done with them: of a mapped file, the
   // pages that one read may have mapped around them (PageRelease::addAround) go, in batches.
-  void doneAround(const unsigned char* at) const;
+  void dropPagesAround(const unsigned char* at) const;
 
  private:
   std::shared_ptr<const void> owner_;
