@@ -396,9 +396,7 @@ class Writer {
       json channels = json::array(), samplers = json::array();
       for (const Track* track : a.tracks) {
         const char* interpolation = samplerInterpolation(*track);
-        if (interpolation == nullptr) {
-          return invalidInput("", std::string("internal: ") + interpolationName(track->interpolation) + " reached the glTF writer");
-        }
+        assert(interpolation != nullptr && "tracks come expressed for glTF (expressTrack)");
         Result<GltfKeys> keys = takeKeys(static_cast<size_t>(track - clip_.tracks.data()));
         if (!keys.ok()) return keys.status();
         const size_t input = timesAccessor(keys.value().times, keys.value().times_hash);
@@ -407,10 +405,8 @@ class Writer {
         const size_t track_index = static_cast<size_t>(track - clip_.tracks.data());
         size_t output = 0;
         if (keys.value().reserved_values > 0) {
-          // Its binary is a file of its own (or the GLB's tail), written as pieces, unless embedded.
-          if (!binaryIsAFile()) {
-            return Status{Code::kUsage, "", "internal: later values for an output whose binary is not written as pieces"};
-          }
+          // Its binary is a file of its own (or the GLB's tail), written as pieces, not embedded.
+          assert(binaryIsAFile());
           const size_t floats = keys.value().reserved_values;
           output = addFloatAccessor(SharedBytes::reserved(floats * sizeof(float)), floats, components, type);
           later_pieces_[track_index] = binary_.lastPiece();
