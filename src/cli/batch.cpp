@@ -130,23 +130,14 @@ void setupBatch(CLI::App& app, BatchOptions& options) {
   takeManyInputs(batch->get_subcommand("resample"), options.inputs);
 }
 
-int runBatch(const BatchOptions& options, const CommonOptions& common, const CLI::App& app, int argc, char** argv) {
-  const CLI::App* batch = app.get_subcommand("batch");
-  const bool convert = batch->got_subcommand("convert");
-  const std::string command = convert ? "convert" : "resample";
-  const std::string folder = convert ? options.convert.output : options.resample.output;
-  const std::string to = convert ? options.convert.to : options.resample.to;
-  const std::string report = convert ? std::string() : options.resample.report;
-  const bool embed = convert ? options.convert.embed : options.resample.embed;
+namespace {
 
-  if (!to.empty()) {
-    const std::optional<io::Format> format = io::formatFromName(to);
-    if (!format) return reportError("", {Code::kUsage, "", "--to " + to + ": unknown format (use json, gltf or glb)"});
-    if (*format == io::Format::kBvh) return reportError("", {Code::kUsage, "", "rotkey reads BVH but does not write it (use json, gltf or glb)"});
-  }
+// One job an input: its output in the folder, named as the input with the output's extension.
+// Errors: kUsage for two inputs that would write the same output.
+Result<std::vector<Job>> plannedJobs(const std::vector<std::string>& inputs, const std::string& folder, const std::string& to) {
   std::vector<Job> jobs;
   std::map<std::string, std::string> claimed;
-  for (const std::string& input : options.inputs) {
+  for (const std::string& input : inputs) {
     const std::filesystem::path path(input);
     std::string extension = to;
     if (extension.empty()) {
@@ -156,29 +147,40 @@ int runBatch(const BatchOptions& options, const CommonOptions& common, const CLI
     }
     const std::string output = (std::filesystem::path(folder) / (path.stem().string() + "." + extension)).string();
     auto [it, inserted] = claimed.emplace(output, input);
-    if (!inserted) return reportError("", {Code::kUsage, "", "inputs " + it->second + " and " + input + " would both write " + output});
+    if (!inserted) return Status{Code::kUsage, "", "inputs " + it->second + " and " + input + " would both write " + output};
     Job job;
     job.input = input;
     job.output = output;
     jobs.push_back(job);
   }
-  if (Status aliased = checkJobPaths(jobs, embed, report); !aliased.ok()) return reportError("", aliased);
+  return jobs;
+}
 
-  std::error_code error;
-  std::filesystem::create_directories(folder, error);
-  if (!std::filesystem::is_directory(folder)) return reportError("", {Code::kOutputFailed, "", "cannot create the output folder " + folder});
-  // Each worker writes its report into a folder of the batch's own, merged into one at the end.
-  std::string reports;
-  if (!report.empty()) {
-    std::string pattern = (std::filesystem::temp_directory_path() / "rotkey-batch-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) return reportError("", {Code::kOutputFailed, "", "cannot create a temporary folder for the reports"});
-    reports = pattern;
-    for (size_t n = 0; n < jobs.size(); ++n) jobs[n].report = reports + "/" + std::to_string(n) + ".json";
-  }
+// Starts `job`'s worker, this executable with `args`, its messages into a temporary file.
+// False when it could not be started (the job then says so).
+bool startWorker(Job& job, std::vector<std::string> args) {
+  std::vector<char*> raw;
+  for (std::string& a : args) raw.push_back(a.data());
+  raw.push_back(nullptr);
+  FILE* messages = std::tmpfile();
+  job.messages_fd = messages ? ::dup(fileno(messages)) : -1;
+  if (messages) std::fclose(messages);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (job.messages_fd >= 0) posix_spawn_file_actions_adddup2(&actions, job.messages_fd, STDERR_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  const int spawned = posix_spawn(&job.pid, "/proc/self/exe", &actions, nullptr, raw.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned == 0) return true;
+  job.exit_code = static_cast<int>(Code::kOutputFailed);
+  job.messages = "rotkey: error: cannot start a worker process\n";
+  return false;
+}
 
-  const std::vector<std::string> forwarded = forwardedArguments(argc, argv, command, options.inputs);
-  const size_t workers = options.jobs > 0 ? static_cast<size_t>(options.jobs) : std::max(1u, std::thread::hardware_concurrency());
-  const bool progress = !common.quiet && ::isatty(STDERR_FILENO);
+// Runs every job in at most `workers` processes at once: `command` with the forwarded
+// arguments; each job gets its exit code and messages. `progress`: a line on the terminal.
+void runJobs(std::vector<Job>& jobs, size_t workers, const std::string& command, const std::vector<std::string>& forwarded,
+             const CommonOptions& common, bool progress) {
   size_t next = 0, running = 0, done = 0;
   std::map<pid_t, size_t> by_pid;
   while (done < jobs.size()) {
@@ -190,25 +192,11 @@ int runBatch(const BatchOptions& options, const CommonOptions& common, const CLI
       args.insert(args.end(), {command, job.input, "-o", job.output});
       if (!job.report.empty()) args.insert(args.end(), {"--report", job.report});
       args.insert(args.end(), forwarded.begin(), forwarded.end());
-      std::vector<char*> raw;
-      for (std::string& a : args) raw.push_back(a.data());
-      raw.push_back(nullptr);
-      FILE* messages = std::tmpfile();
-      job.messages_fd = messages ? ::dup(fileno(messages)) : -1;
-      if (messages) std::fclose(messages);
-      posix_spawn_file_actions_t actions;
-      posix_spawn_file_actions_init(&actions);
-      if (job.messages_fd >= 0) posix_spawn_file_actions_adddup2(&actions, job.messages_fd, STDERR_FILENO);
-      posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-      const int spawned = posix_spawn(&job.pid, "/proc/self/exe", &actions, nullptr, raw.data(), environ);
-      posix_spawn_file_actions_destroy(&actions);
-      if (spawned != 0) {
-        job.exit_code = static_cast<int>(Code::kOutputFailed);
-        job.messages = "rotkey: error: cannot start a worker process\n";
-        ++done;
-      } else {
+      if (startWorker(job, std::move(args))) {
         by_pid[job.pid] = next;
         ++running;
+      } else {
+        ++done;
       }
       ++next;
     }
@@ -229,6 +217,43 @@ int runBatch(const BatchOptions& options, const CommonOptions& common, const CLI
     if (progress) std::cerr << "\r[" << done << "/" << jobs.size() << "] " << job.input << "\x1b[K" << std::flush;
   }
   if (progress) std::cerr << "\r\x1b[K";
+}
+
+}  // namespace
+
+int runBatch(const BatchOptions& options, const CommonOptions& common, const CLI::App& app, int argc, char** argv) {
+  const CLI::App* batch = app.get_subcommand("batch");
+  const bool convert = batch->got_subcommand("convert");
+  const std::string command = convert ? "convert" : "resample";
+  const std::string folder = convert ? options.convert.output : options.resample.output;
+  const std::string to = convert ? options.convert.to : options.resample.to;
+  const std::string report = convert ? std::string() : options.resample.report;
+  const bool embed = convert ? options.convert.embed : options.resample.embed;
+
+  if (!to.empty()) {
+    const std::optional<io::Format> format = io::formatFromName(to);
+    if (!format) return reportError("", {Code::kUsage, "", "--to " + to + ": unknown format (use json, gltf or glb)"});
+    if (*format == io::Format::kBvh) return reportError("", {Code::kUsage, "", "rotkey reads BVH but does not write it (use json, gltf or glb)"});
+  }
+  Result<std::vector<Job>> planned = plannedJobs(options.inputs, folder, to);
+  if (!planned.ok()) return reportError("", planned.status());
+  std::vector<Job>& jobs = planned.value();
+  if (Status aliased = checkJobPaths(jobs, embed, report); !aliased.ok()) return reportError("", aliased);
+
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (!std::filesystem::is_directory(folder)) return reportError("", {Code::kOutputFailed, "", "cannot create the output folder " + folder});
+  // Each worker writes its report into a folder of the batch's own, merged into one at the end.
+  std::string reports;
+  if (!report.empty()) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "rotkey-batch-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) return reportError("", {Code::kOutputFailed, "", "cannot create a temporary folder for the reports"});
+    reports = pattern;
+    for (size_t n = 0; n < jobs.size(); ++n) jobs[n].report = reports + "/" + std::to_string(n) + ".json";
+  }
+
+  const size_t workers = options.jobs > 0 ? static_cast<size_t>(options.jobs) : std::max(1u, std::thread::hardware_concurrency());
+  runJobs(jobs, workers, command, forwardedArguments(argc, argv, command, options.inputs), common, !common.quiet && ::isatty(STDERR_FILENO));
 
   int worst = 0;
   size_t failed = 0;

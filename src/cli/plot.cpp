@@ -110,6 +110,71 @@ void setupPlot(CLI::App& app, PlotOptions& options) {
   plot->add_flag("--allow-outside-paths", options.allow_outside_paths, "Read buffers outside the input's folder");
 }
 
+// The panel of one channel, `top` pixels down: its components (or angles) over time with the
+// keys marked, and its angular speed below.
+std::string channelPanel(const Track& track, int top, const RotationFormat& format, const std::vector<std::string>& labels) {
+  const bool euler = format.representation == Representation::kEuler;
+  std::string svg;
+  const RotationCurve played(track);
+  CurveSampler curve(played);
+  const double t0 = track.times.front(), t1 = track.times.back() > t0 ? track.times.back() : t0 + 1;
+  // Samples plus the keys themselves, in time order, so corners are drawn where they are.
+  std::vector<double> times;
+  for (int s = 0; s <= kSamples; ++s) times.push_back(t0 + (t1 - t0) * s / kSamples);
+  times.insert(times.end(), track.times.begin(), track.times.end());
+  std::sort(times.begin(), times.end());
+  const int width = parameterCount(format.representation);
+  std::vector<std::vector<double>> values;
+  std::vector<double> previous;
+  for (double t : times) {
+    std::vector<double> v(width);
+    parametersFromQuat(format, curve.at(t), previous.empty() ? nullptr : previous.data(), v.data());
+    previous = v;
+    values.push_back(euler ? std::vector<double>{v[0] * 180 / kPi, v[1] * 180 / kPi, v[2] * 180 / kPi} : std::vector<double>{v[1], v[2], v[3], v[0]});
+  }
+  double lo = 1e300, hi = -1e300;
+  for (const auto& v : values)
+    for (double x : v) lo = std::min(lo, x), hi = std::max(hi, x);
+  if (hi - lo < 1e-9) lo -= 1, hi += 1;
+  const double pad = (hi - lo) * 0.05;
+  const Axes curve_axes{t0, t1, lo - pad, hi + pad, kLeft, top + kTitle, kWidth - kLeft - kRight, kCurveHeight};
+  svg += "<g class=\"channel\">\n<text x=\"" + std::to_string(kLeft) + "\" y=\"" + std::to_string(top + 14) + "\" font-size=\"13\" font-weight=\"bold\">" +
+         xmlText(trackName(track)) + "</text>\n";
+  frame(svg, curve_axes, euler ? "angle (deg)" : "component");
+  for (int c = 0; c < static_cast<int>(labels.size()); ++c) {
+    std::vector<std::pair<double, double>> points;
+    for (size_t s = 0; s < times.size(); ++s) points.push_back({curve_axes.px(times[s]), curve_axes.py(values[s][c])});
+    svg += polyline(points, kColors[c]);
+    for (double kt : track.times) {
+      const auto it = std::lower_bound(times.begin(), times.end(), kt);
+      const double v = values[static_cast<size_t>(it - times.begin())][c];
+      svg += "<circle class=\"key\" cx=\"" + number(curve_axes.px(kt)) + "\" cy=\"" + number(curve_axes.py(v)) + "\" r=\"2.6\" fill=\"" + kColors[c] + "\"/>\n";
+    }
+    const int ly = curve_axes.y + 14 + c * 16;
+    svg += "<line x1=\"" + std::to_string(kWidth - kRight + 12) + "\" x2=\"" + std::to_string(kWidth - kRight + 32) + "\" y1=\"" + std::to_string(ly - 4) +
+           "\" y2=\"" + std::to_string(ly - 4) + "\" stroke=\"" + kColors[c] + "\" stroke-width=\"2\"/><text x=\"" + std::to_string(kWidth - kRight + 38) +
+           "\" y=\"" + std::to_string(ly) + "\">" + labels[c] + "</text>\n";
+  }
+  // Angular speed: the angle between neighbouring samples over their time step.
+  std::vector<std::pair<double, double>> speed;
+  double top_speed = 0;
+  for (size_t s = 1; s < times.size(); ++s) {
+    const double dt = times[s] - times[s - 1];
+    if (dt <= 0) continue;
+    const double w = angularDistance(curve.at(times[s - 1]), curve.at(times[s])) / dt * 180 / kPi;
+    speed.push_back({0.5 * (times[s] + times[s - 1]), w});
+    top_speed = std::max(top_speed, w);
+  }
+  const Axes speed_axes{t0, t1, 0, top_speed > 0 ? top_speed * 1.1 : 1, kLeft, curve_axes.y + kCurveHeight + kGap, curve_axes.w, kSpeedHeight};
+  frame(svg, speed_axes, "deg/s");
+  std::vector<std::pair<double, double>> points;
+  for (const auto& [t, w] : speed) points.push_back({speed_axes.px(t), speed_axes.py(w)});
+  svg += polyline(points, "#444");
+  svg += "<text x=\"" + number(kLeft + curve_axes.w / 2.0) + "\" y=\"" + std::to_string(speed_axes.y + kSpeedHeight + 30) +
+         "\" text-anchor=\"middle\">time (s)</text>\n</g>\n";
+  return svg;
+}
+
 int runPlot(const PlotOptions& options, const CommonOptions& common) {
   Result<RotationChoice> choice = parseRotationOptions(options.rotation, options.order, options.frame, "deg");
   if (!choice.ok()) return reportError("", choice.status());
@@ -147,67 +212,7 @@ int runPlot(const PlotOptions& options, const CommonOptions& common) {
                                                                           std::string(1, "XYZ"[format.euler.sequence.axes[1]]) + " (2nd)",
                                                                           std::string(1, "XYZ"[format.euler.sequence.axes[2]]) + " (3rd)"}
                                                 : std::vector<std::string>{"x", "y", "z", "w"};
-  for (size_t p = 0; p < tracks.size(); ++p) {
-    const Track& track = *tracks[p];
-    const RotationCurve played(track);
-    CurveSampler curve(played);
-    const int top = static_cast<int>(p) * kPanelHeight + 10;
-    const double t0 = track.times.front(), t1 = track.times.back() > t0 ? track.times.back() : t0 + 1;
-    // Samples plus the keys themselves, in time order, so corners are drawn where they are.
-    std::vector<double> times;
-    for (int s = 0; s <= kSamples; ++s) times.push_back(t0 + (t1 - t0) * s / kSamples);
-    times.insert(times.end(), track.times.begin(), track.times.end());
-    std::sort(times.begin(), times.end());
-    const int width = parameterCount(format.representation);
-    std::vector<std::vector<double>> values;
-    std::vector<double> previous;
-    for (double t : times) {
-      std::vector<double> v(width);
-      parametersFromQuat(format, curve.at(t), previous.empty() ? nullptr : previous.data(), v.data());
-      previous = v;
-      values.push_back(euler ? std::vector<double>{v[0] * 180 / kPi, v[1] * 180 / kPi, v[2] * 180 / kPi} : std::vector<double>{v[1], v[2], v[3], v[0]});
-    }
-    double lo = 1e300, hi = -1e300;
-    for (const auto& v : values)
-      for (double x : v) lo = std::min(lo, x), hi = std::max(hi, x);
-    if (hi - lo < 1e-9) lo -= 1, hi += 1;
-    const double pad = (hi - lo) * 0.05;
-    const Axes curve_axes{t0, t1, lo - pad, hi + pad, kLeft, top + kTitle, kWidth - kLeft - kRight, kCurveHeight};
-    svg += "<g class=\"channel\">\n<text x=\"" + std::to_string(kLeft) + "\" y=\"" + std::to_string(top + 14) + "\" font-size=\"13\" font-weight=\"bold\">" +
-           xmlText(trackName(track)) + "</text>\n";
-    frame(svg, curve_axes, euler ? "angle (deg)" : "component");
-    for (int c = 0; c < static_cast<int>(labels.size()); ++c) {
-      std::vector<std::pair<double, double>> points;
-      for (size_t s = 0; s < times.size(); ++s) points.push_back({curve_axes.px(times[s]), curve_axes.py(values[s][c])});
-      svg += polyline(points, kColors[c]);
-      for (double kt : track.times) {
-        const auto it = std::lower_bound(times.begin(), times.end(), kt);
-        const double v = values[static_cast<size_t>(it - times.begin())][c];
-        svg += "<circle class=\"key\" cx=\"" + number(curve_axes.px(kt)) + "\" cy=\"" + number(curve_axes.py(v)) + "\" r=\"2.6\" fill=\"" + kColors[c] + "\"/>\n";
-      }
-      const int ly = curve_axes.y + 14 + c * 16;
-      svg += "<line x1=\"" + std::to_string(kWidth - kRight + 12) + "\" x2=\"" + std::to_string(kWidth - kRight + 32) + "\" y1=\"" + std::to_string(ly - 4) +
-             "\" y2=\"" + std::to_string(ly - 4) + "\" stroke=\"" + kColors[c] + "\" stroke-width=\"2\"/><text x=\"" + std::to_string(kWidth - kRight + 38) +
-             "\" y=\"" + std::to_string(ly) + "\">" + labels[c] + "</text>\n";
-    }
-    // Angular speed: the angle between neighbouring samples over their time step.
-    std::vector<std::pair<double, double>> speed;
-    double top_speed = 0;
-    for (size_t s = 1; s < times.size(); ++s) {
-      const double dt = times[s] - times[s - 1];
-      if (dt <= 0) continue;
-      const double w = angularDistance(curve.at(times[s - 1]), curve.at(times[s])) / dt * 180 / kPi;
-      speed.push_back({0.5 * (times[s] + times[s - 1]), w});
-      top_speed = std::max(top_speed, w);
-    }
-    const Axes speed_axes{t0, t1, 0, top_speed > 0 ? top_speed * 1.1 : 1, kLeft, curve_axes.y + kCurveHeight + kGap, curve_axes.w, kSpeedHeight};
-    frame(svg, speed_axes, "deg/s");
-    std::vector<std::pair<double, double>> points;
-    for (const auto& [t, w] : speed) points.push_back({speed_axes.px(t), speed_axes.py(w)});
-    svg += polyline(points, "#444");
-    svg += "<text x=\"" + number(kLeft + curve_axes.w / 2.0) + "\" y=\"" + std::to_string(speed_axes.y + kSpeedHeight + 30) +
-           "\" text-anchor=\"middle\">time (s)</text>\n</g>\n";
-  }
+  for (size_t p = 0; p < tracks.size(); ++p) svg += channelPanel(*tracks[p], static_cast<int>(p) * kPanelHeight + 10, format, labels);
   svg += "</svg>\n";
   Status written = io::writeOutputs({{options.output, svg}});
   if (!written.ok()) return reportError("", written);

@@ -771,6 +771,58 @@ std::vector<size_t> keptStepKeys(const KeySequence& dense, double tolerance_rad)
   return kept;
 }
 
+// What a measurement sums: the largest error, and the squares of all over `points`.
+struct ErrorSums {
+  double max_rad = 0;
+  double sum_squared = 0;
+  size_t points = 0;
+};
+
+// The reduce pass: the dense keys kept within the tolerance; without one, all of them (`dense`
+// stays whole when `measuring` needs it). `errors` is set where the reduction measured what
+// slerp through the kept keys shows at every point (not measuring: enough of them to warn).
+KeySequence reducedKeys(KeySequence& dense, const CheckPoints& checks, const ResampleOptions& options, bool step, bool measuring,
+                        std::optional<ErrorSums>* errors) {
+  if (!options.tolerance_rad) return measuring ? dense : std::move(dense);
+  std::vector<size_t> kept;
+  if (step) {
+    kept = keptStepKeys(dense, *options.tolerance_rad);
+  } else {
+    Reduction reduction = reduceKeys(dense, checks, *options.tolerance_rad * kToleranceMargin, options.measure);
+    kept = std::move(reduction.kept);
+    // The points it keeps are on the curve: every point was measured.
+    *errors = ErrorSums{reduction.max_error_rad, reduction.sum_squared_error, dense.times.size() + checks.times.size()};
+  }
+  KeySequence keys;
+  keys.times.reserve(kept.size());
+  keys.values.reserve(kept.size());
+  for (size_t k : kept) {
+    keys.times.push_back(dense.times[k]);
+    keys.values.push_back(dense.values[k]);
+  }
+  return keys;
+}
+
+// The measure pass: what glTF playback of `result` (step or slerp keys) shows, against the
+// intended curve at every dense key and every check point.
+ErrorSums measurePlayback(const Track& result, const KeySequence& dense, const CheckPoints& checks) {
+  ErrorSums errors;
+  const bool slerp_played = result.interpolation == Interpolation::kSlerp;
+  std::optional<RotationCurve> played_curve;  // a curve copies the keys: only for step keys
+  std::optional<CurveSampler> played;
+  if (!slerp_played) played.emplace(played_curve.emplace(result));
+  SlerpPlayback played_slerp(result);
+  const auto measure = [&](double t, const Quat& intended_value) {
+    const double e = angleFromChordSquared(chordSquared(slerp_played ? played_slerp.at(t) : played->at(t), intended_value));
+    errors.max_rad = std::max(errors.max_rad, e);
+    errors.sum_squared += e * e;
+    ++errors.points;
+  };
+  for (size_t k = 0; k < dense.times.size(); ++k) measure(dense.times[k], dense.values[k]);
+  for (size_t c = 0; c < checks.times.size(); ++c) measure(checks.times[c], checks.values[c]);
+  return errors;
+}
+
 // `rotations`: the track's (its own are not read).
 // `continuous_signs`: see resampleTrack.
 ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations, const std::vector<double>& grid, const ResampleOptions& options,
@@ -824,53 +876,18 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   if (measuring) checks = gatherCheckPoints(curve, dense, std::move(accepted), placement, &excess);
 
   // Reduce.
-  double sum_squared_error = 0;
-  size_t points_measured = 0;
-  bool measured = false;  // by the reduction
-  KeySequence keys;
-  if (!options.tolerance_rad) keys = measuring ? dense : std::move(dense);  // the measurement below needs dense
-  if (options.tolerance_rad) {
-    std::vector<size_t> kept;
-    if (step) {
-      kept = keptStepKeys(dense, *options.tolerance_rad);
-    } else {
-      Reduction reduction = reduceKeys(dense, checks, *options.tolerance_rad * kToleranceMargin, options.measure);
-      kept = std::move(reduction.kept);
-      // The reduction measured what slerp through its keys shows at every point (not
-      // measuring: enough of them to warn below): the points it keeps are on the curve.
-      report.max_error_rad = reduction.max_error_rad;
-      sum_squared_error = reduction.sum_squared_error;
-      points_measured = dense.times.size() + checks.times.size();
-      measured = true;
-    }
-    keys = KeySequence{};
-    keys.times.reserve(kept.size());
-    keys.values.reserve(kept.size());
-    for (size_t k : kept) {
-      keys.times.push_back(dense.times[k]);
-      keys.values.push_back(dense.values[k]);
-    }
-  }
+  std::optional<ErrorSums> errors;  // where the reduction measured them
+  KeySequence keys = reducedKeys(dense, checks, options, step, measuring, &errors);
 
   // Measure: what a glTF player will show, against the intended curve at every dense key and
   // every check point.
   Track result = resampledTrackWithoutKeys(track, options.method);  // step or slerp, as `step` says
   result.times = std::move(keys.times);
   result.rotations = std::move(keys.values);
-  const bool slerp_played = result.interpolation == Interpolation::kSlerp;
-  std::optional<RotationCurve> played_curve;  // a curve copies the keys: only when measuring step keys
-  std::optional<CurveSampler> played;
-  if (measuring && !slerp_played) played.emplace(played_curve.emplace(result));
-  SlerpPlayback played_slerp(result);
-  auto measure = [&](double t, const Quat& intended_value) {
-    const double e = angleFromChordSquared(chordSquared(slerp_played ? played_slerp.at(t) : played->at(t), intended_value));
-    report.max_error_rad = std::max(report.max_error_rad, e);
-    sum_squared_error += e * e;
-    ++points_measured;
-  };
-  if (measuring && !measured) {
-    for (size_t k = 0; k < dense.times.size(); ++k) measure(dense.times[k], dense.values[k]);
-    for (size_t c = 0; c < checks.times.size(); ++c) measure(checks.times[c], checks.values[c]);
+  if (measuring && !errors) errors = measurePlayback(result, dense, checks);
+  if (errors) {
+    report.max_error_rad = errors->max_rad;
+    report.rms_error_rad = errors->points ? std::sqrt(errors->sum_squared / errors->points) : 0;
   }
   // Between check points a chord strays from the curve by at most `excess` more than at them.
   if (excess > 0) {
@@ -878,7 +895,6 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     report.max_error_rad = angleFromChordSquared(chord * chord);
   }
   if (options.tolerance_rad && report.max_error_rad > *options.tolerance_rad) report.unmet_error_rad = report.max_error_rad;
-  report.rms_error_rad = points_measured ? std::sqrt(sum_squared_error / points_measured) : 0;
   if (!options.measure) report.max_error_rad = report.rms_error_rad = 0;  // only the warning asked
   report.keys_out = result.keyCount();
   out.track = std::move(result);

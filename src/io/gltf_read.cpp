@@ -443,33 +443,14 @@ class AnimationReader {
   }
 };
 
-}  // namespace
-
-Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options) {
-  std::string_view json_text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  std::string glb_json;
-  size_t bin_offset = 0, bin_size = 0;
-  bool has_bin = false;
-  if (options.binary) {
-    Result<GlbChunks> chunks = parseGlb(json_text);
-    if (!chunks.ok()) return chunks.status();
-    glb_json = std::string(chunks.value().json);
-    // The chunk is padded to 4 bytes with spaces (§4.4.3.1); some writers pad with NULs.
-    while (!glb_json.empty() && glb_json.back() == '\0') glb_json.pop_back();
-    json_text = glb_json;
-    has_bin = chunks.value().has_bin;
-    bin_offset = static_cast<size_t>(chunks.value().bin.data() - reinterpret_cast<const char*>(bytes.data()));
-    bin_size = chunks.value().bin.size();
-  }
-  auto asset = std::make_shared<GltfAsset>();
-  const std::filesystem::path input(options.path);
-  asset->folder = options.path == "-" || !input.has_parent_path() ? "." : input.parent_path().string();
-
-  // Our own parse first: it keeps the document for writing back, and its errors have places.
+// The JSON, parsed by our own parser first: it keeps the document for writing back, and its
+// errors have places. Errors: NUL bytes, nesting too deep, invalid JSON (line and column),
+// duplicate keys, a document that is not an object.
+Status parseDocument(std::string_view json_text, GltfAsset& asset) {
   if (Status nul = checkNoNulByte(json_text); !nul.ok()) return nul;
   if (Status depth = checkJsonDepth(json_text); !depth.ok()) return depth;
   try {
-    asset->document = json::parse(json_text);
+    asset.document = json::parse(json_text);
   } catch (const json::exception& e) {
     std::string what = e.what();
     const size_t bracket = what.find("] ");
@@ -481,20 +462,27 @@ Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options) {
     return invalidInput(where, "not valid glTF JSON: " + reason);
   }
   if (Status unique = checkUniqueKeys(json_text); !unique.ok()) return unique;
-  if (!asset->document.is_object()) {
-    const std::string kind = asset->document.is_array() ? "an array" : std::string("a ") + asset->document.type_name();
+  if (!asset.document.is_object()) {
+    const std::string kind = asset.document.is_array() ? "an array" : std::string("a ") + asset.document.type_name();
     return invalidInput("/", "not a glTF asset (the JSON is " + kind + ", not an object)");
   }
-  Status sources = checkBufferSources(asset->document, asset->folder, options.allow_outside_paths, options.max_buffer_bytes);
-  if (!sources.ok()) return sources;
-  if (Status accessors = checkAccessorKinds(asset->document); !accessors.ok()) return accessors;
-  if (Status types = checkPropertyTypes(asset->document); !types.ok()) return types;
+  return Status::success();
+}
 
+// Where a GLB's BIN chunk is in the file's bytes.
+struct BinChunk {
+  bool present = false;
+  size_t offset = 0, size = 0;
+};
+
+// The asset's buffers, loaded by tinygltf (which also checks the structure) into asset.buffers;
+// returns tinygltf's warnings. Errors: what tinygltf refuses, buffers shorter than declared.
+Result<std::string> loadBuffers(const SharedBytes& bytes, std::string_view json_text, const BinChunk& bin, const GltfReadOptions& options,
+                                GltfAsset& asset) {
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(keepImageUndecoded, nullptr);
-  asset->allow_outside_paths = options.allow_outside_paths;
-  FileAccess access{asset->folder, options.allow_outside_paths, options.max_buffer_bytes, 0, {}, nullptr};
-  for (const NamedPath& file : externalFiles(*asset, "the input")) {
+  FileAccess access{asset.folder, options.allow_outside_paths, options.max_buffer_bytes, 0, {}, nullptr};
+  for (const NamedPath& file : externalFiles(asset, "the input")) {
     if (file.in_place_of.empty()) access.images.insert(std::filesystem::path(file.path).lexically_normal().string());
   }
   loader.SetFsCallbacks(tinygltf::FsCallbacks{fileExists, expandNothing, readWholeFile, writeNothing, &access});
@@ -506,52 +494,84 @@ Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options) {
   // an image lies in a bufferView (tinygltf hands those to the image loader by address, so
   // it gets a copy of the whole chunk).
   const json* first_buffer = nullptr;
-  if (auto list = asset->document.find("buffers"); list != asset->document.end() && list->is_array() && !list->empty()) first_buffer = &(*list)[0];
+  if (auto list = asset.document.find("buffers"); list != asset.document.end() && list->is_array() && !list->empty()) first_buffer = &(*list)[0];
   const uint64_t bin_length = first_buffer != nullptr && first_buffer->is_object() ? first_buffer->value("byteLength", uint64_t(0)) : 0;
-  const bool bin_in_place = has_bin && first_buffer != nullptr && first_buffer->is_object() && !first_buffer->contains("uri") &&
-                            bin_length > 0 && bin_length <= bin_size;
+  const bool bin_in_place = bin.present && first_buffer != nullptr && first_buffer->is_object() && !first_buffer->contains("uri") &&
+                            bin_length > 0 && bin_length <= bin.size;
   bool loaded = false;
   Bytes served;
   if (bin_in_place) {
     bool images_in_views = false;
-    if (auto images = asset->document.find("images"); images != asset->document.end() && images->is_array()) {
+    if (auto images = asset.document.find("images"); images != asset.document.end() && images->is_array()) {
       for (const json& image : *images) images_in_views |= image.is_object() && image.contains("bufferView");
     }
-    const unsigned char* bin = bytes.data() + bin_offset;
-    served = images_in_views ? Bytes(bin, bin + bin_length) : Bytes(1, 0);
-    json patched = asset->document;
+    const unsigned char* chunk = bytes.data() + bin.offset;
+    served = images_in_views ? Bytes(chunk, chunk + bin_length) : Bytes(1, 0);
+    json patched = asset.document;
     patched["buffers"][0]["uri"] = kGlbBinName;
     patched["buffers"][0]["byteLength"] = served.size();
     const std::string patched_text = patched.dump();
     access.glb_bin = &served;
-    loaded = loader.LoadASCIIFromString(&model, &err, &warn, patched_text.data(), static_cast<unsigned int>(patched_text.size()), asset->folder);
+    loaded = loader.LoadASCIIFromString(&model, &err, &warn, patched_text.data(), static_cast<unsigned int>(patched_text.size()), asset.folder);
   } else if (options.binary) {
-    loaded = loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), asset->folder);
+    loaded = loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), asset.folder);
   } else {
-    loaded = loader.LoadASCIIFromString(&model, &err, &warn, json_text.data(), static_cast<unsigned int>(json_text.size()), asset->folder);
+    loaded = loader.LoadASCIIFromString(&model, &err, &warn, json_text.data(), static_cast<unsigned int>(json_text.size()), asset.folder);
   }
   if (!loaded) return invalidInput("", "glTF: " + firstComplaint(err.empty() ? warn : err));
 
-  const json& buffers = asset->document.value("buffers", json::array());
+  const json& buffers = asset.document.value("buffers", json::array());
   if (buffers.is_array() && model.buffers.size() != buffers.size()) return invalidInput("buffers", "could not all be loaded");
   for (size_t n = 0; n < model.buffers.size(); ++n) {
     if (n == 0 && bin_in_place) {
-      asset->buffers.push_back(bytes.view(bin_offset, static_cast<size_t>(bin_length)));
+      asset.buffers.push_back(bytes.view(bin.offset, static_cast<size_t>(bin_length)));
       continue;
     }
     const uint64_t declared = buffers[n].value("byteLength", uint64_t(0));
     if (model.buffers[n].data.size() < declared) {
       return invalidInput("buffers[" + std::to_string(n) + "]", "has " + std::to_string(model.buffers[n].data.size()) + " bytes, byteLength says " + std::to_string(declared));
     }
-    asset->buffers.emplace_back(std::move(model.buffers[n].data));
+    asset.buffers.emplace_back(std::move(model.buffers[n].data));
   }
+  return warn;
+}
+
+}  // namespace
+
+Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options) {
+  std::string_view json_text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  std::string glb_json;
+  BinChunk bin;
+  if (options.binary) {
+    Result<GlbChunks> chunks = parseGlb(json_text);
+    if (!chunks.ok()) return chunks.status();
+    glb_json = std::string(chunks.value().json);
+    // The chunk is padded to 4 bytes with spaces (§4.4.3.1); some writers pad with NULs.
+    while (!glb_json.empty() && glb_json.back() == '\0') glb_json.pop_back();
+    json_text = glb_json;
+    bin.present = chunks.value().has_bin;
+    bin.offset = static_cast<size_t>(chunks.value().bin.data() - reinterpret_cast<const char*>(bytes.data()));
+    bin.size = chunks.value().bin.size();
+  }
+  auto asset = std::make_shared<GltfAsset>();
+  const std::filesystem::path input(options.path);
+  asset->folder = options.path == "-" || !input.has_parent_path() ? "." : input.parent_path().string();
+  asset->allow_outside_paths = options.allow_outside_paths;
+
+  if (Status parsed = parseDocument(json_text, *asset); !parsed.ok()) return parsed;
+  Status sources = checkBufferSources(asset->document, asset->folder, options.allow_outside_paths, options.max_buffer_bytes);
+  if (!sources.ok()) return sources;
+  if (Status accessors = checkAccessorKinds(asset->document); !accessors.ok()) return accessors;
+  if (Status types = checkPropertyTypes(asset->document); !types.ok()) return types;
+  Result<std::string> warn = loadBuffers(bytes, json_text, bin, options, *asset);
+  if (!warn.ok()) return warn.status();
 
   GltfInput result;
   AnimationReader reader(*asset, result.clip, asset->pass_through, options.defer_values);
   reader.time_spans_ = &result.time_spans;
   Status status = reader.read();
   if (!status.ok()) return status;
-  if (!warn.empty()) result.warnings.push_back("glTF: " + firstLine(warn));
+  if (!warn.value().empty()) result.warnings.push_back("glTF: " + firstLine(warn.value()));
   result.asset = std::move(asset);
   return result;
 }
