@@ -31,8 +31,7 @@ Quat quatMultiply(const Quat& q, const Quat& p);
 Quat quatConjugate(const Quat& q);
 // [w, -v] / |q|^2. Precondition: q is not zero.
 Quat quatInverse(const Quat& q);
-// Inline, with quatLength and quatNormalize: the resampling's inner loops take several a point,
-// and left to link-time inlining some of them stay calls.
+// Inline, with quatLength and quatNormalize: the resampling's inner loops take several a point.
 inline double quatDot(const Quat& a, const Quat& b) { return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z; }
 // hypot-style scaling is unnecessary: readers reject non-finite values and GLM-sized inputs
 // never approach overflow; sqrt of the dot keeps this bit-identical to a naive reference.

@@ -26,8 +26,7 @@ class SlerpChain {
   SlerpChain(const std::vector<double>& times, const std::vector<Quat>& keys, const std::vector<size_t>* wide_segments = nullptr);
 
   // The chain at t, for t not below the previous call's (outside the keys: the end keys).
-  // Inline, always (GCC stops inlining it at this size): it is the loop body of every slerp
-  // resample.
+  // Always inline: it is the loop body of every slerp resample (docs/performance.md).
   [[gnu::always_inline]] inline Quat at(double t) {
     const size_t last = keys_.size() - 1;
     const double* times = times_.data();

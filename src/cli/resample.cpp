@@ -181,7 +181,7 @@ std::unique_ptr<io::GltfStreamWriter> gltfWriter(const ResampleArguments& args, 
                                                  const std::map<std::string, io::SharedGltfTimes>& shared_times) {
   const io::GltfWriteOptions options{args.output, request.output_format == io::Format::kGlb, args.embed};
   const std::vector<Track>& tracks = input.clip.tracks;
-  // Linear in an Euler track's own angles inserts keys where the angles turn: no grid to plan from.
+  // --method source is written after the channels, as when writing ahead was first measured.
   if (request.options.method == Interpolation::kLinear) return std::make_unique<io::GltfStreamWriter>(std::move(input.asset), options, tracks.size());
   Clip shapes;
   std::vector<std::shared_ptr<const std::vector<float>>> times;

@@ -1,9 +1,9 @@
 // glibc's malloc backs its heap with transparent huge pages only when told so as the process
 // starts (the documented tunable GLIBC_TUNABLES=glibc.malloc.hugetlb=1; the usual kernel
 // setting, "madvise", gives none otherwise). A big input's work holds its output and each
-// channel's blocks on that heap: in 4 KiB pages, 100 MB is 25,000 page faults, and as many
-// pages to free at exit (Bézier on the 200 MB benchmark file: a tenth of its time). So for a
-// big input rotkey starts itself again, once, with the tunable added.
+// channel's blocks on that heap, and in 4 KiB pages 100 MB is 25,000 page faults, and as many
+// pages to free at exit (docs/performance.md has what it saves). So for a big input rotkey
+// starts itself again, once, with the tunable added.
 #pragma once
 
 #include <cstdint>
