@@ -13,7 +13,8 @@ want_tests=false
 packages=(cmake ninja-build g++ pkg-config libtinygltf-dev libglm-dev libcli11-dev
           nlohmann-json3-dev libstb-dev libgtest-dev python3)
 if $want_tests; then
-  packages+=(python3-pip nodejs npm chromium time clang-14 libclang-rt-14-dev)
+  # gltfpack: the referee of the benchmark (bench/run.py) and of compact output.
+  packages+=(python3-pip nodejs npm chromium time clang-14 libclang-rt-14-dev gltfpack)
 fi
 
 missing=()
