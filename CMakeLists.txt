@@ -40,6 +40,7 @@ endif()
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(meshoptimizer REQUIRED)  # Debian libmeshoptimizer-dev: EXT_meshopt_compression
 find_package(CLI11 REQUIRED)
 
 # platform: what rotkey asks of the kernel and the C library (mapping, pages, heap, prefetch).
@@ -91,6 +92,7 @@ add_library(rotkey_io STATIC
   src/io/gltf_references.cpp
   src/io/gltf_read.cpp
   src/io/gltf_keys.cpp
+  src/io/gltf_meshopt.cpp
   src/io/gltf_stream_writer.cpp
   src/io/gltf_write.cpp
   src/io/gltf_external_files.cpp
@@ -98,7 +100,7 @@ add_library(rotkey_io STATIC
   src/io/bvh_tracks.cpp
 )
 target_compile_definitions(rotkey_io PRIVATE ROTKEY_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(rotkey_io PUBLIC rotkey_core PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+target_link_libraries(rotkey_io PUBLIC rotkey_core PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer)
 
 # cli: the commands, as a library the tests link; main.cpp parses and dispatches.
 add_library(rotkey_cli STATIC

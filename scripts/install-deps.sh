@@ -3,7 +3,8 @@
 #   scripts/install-deps.sh          build dependencies
 #   scripts/install-deps.sh --test   also the test tools: pytest, scipy, jsonschema, pillow (PyPI),
 #                                    Chromium (for the plot screenshot) and the Khronos
-#                                    glTF-Validator (npm), into tests/validator/
+#                                    glTF-Validator and meshoptimizer's decoder (npm), into
+#                                    tests/validator/, and gltfpack (Debian)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -11,7 +12,7 @@ want_tests=false
 [[ "${1:-}" == "--test" ]] && want_tests=true
 
 packages=(cmake ninja-build g++ pkg-config libtinygltf-dev libglm-dev libcli11-dev
-          nlohmann-json3-dev libstb-dev libgtest-dev python3)
+          nlohmann-json3-dev libstb-dev libgtest-dev libmeshoptimizer-dev python3)
 if $want_tests; then
   # gltfpack: the referee of the benchmark (bench/run.py) and of compact output.
   packages+=(python3-pip nodejs npm chromium time clang-14 libclang-rt-14-dev gltfpack)
@@ -47,7 +48,7 @@ if ! python3 -c "import pytest, scipy, numpy, jsonschema, PIL" 2>/dev/null; then
     python3 -m pip install -q --break-system-packages "${python_packages[@]}"
 fi
 
-if [[ ! -f tests/validator/node_modules/gltf-validator/package.json ]]; then
-  echo "install-deps: installing gltf-validator from npm"
+if [[ ! -f tests/validator/node_modules/gltf-validator/package.json || ! -f tests/validator/node_modules/meshoptimizer/package.json ]]; then
+  echo "install-deps: installing gltf-validator and meshoptimizer from npm"
   npm install --prefix tests/validator --no-package-lock --no-audit --no-fund --loglevel=error >/dev/null
 fi

@@ -11,6 +11,7 @@
 #include <tiny_gltf.h>
 
 #include "gltf_asset.hpp"
+#include "gltf_meshopt.hpp"
 #include "rotkey/io/glb.hpp"
 #include "json_text.hpp"
 #include "rotkey/io/xyzw.hpp"
@@ -498,9 +499,28 @@ Result<std::string> loadBuffers(const SharedBytes& bytes, std::string_view json_
   const uint64_t bin_length = first_buffer != nullptr && first_buffer->is_object() ? first_buffer->value("byteLength", uint64_t(0)) : 0;
   const bool bin_in_place = bin.present && first_buffer != nullptr && first_buffer->is_object() && !first_buffer->contains("uri") &&
                             bin_length > 0 && bin_length <= bin.size;
+  // meshopt fallback buffers have no data: tinygltf is given one byte for each, and they are
+  // filled with what their views decode to once the other buffers are loaded.
+  const std::vector<size_t> fallbacks = meshoptFallbackBuffers(asset.document);
+  const auto is_fallback = [&](size_t n) { return std::find(fallbacks.begin(), fallbacks.end(), n) != fallbacks.end(); };
   bool loaded = false;
   Bytes served;
-  if (bin_in_place) {
+  if (!fallbacks.empty() && (bin_in_place || !options.binary)) {
+    json patched = asset.document;
+    for (size_t f : fallbacks) {
+      patched["buffers"][f]["uri"] = "data:application/octet-stream;base64,AA==";
+      patched["buffers"][f]["byteLength"] = 1;
+    }
+    if (bin_in_place) {
+      const unsigned char* chunk = bytes.data() + bin.offset;
+      served = Bytes(chunk, chunk + bin_length);  // images in views need it whole, and the fallbacks' sources may be there
+      patched["buffers"][0]["uri"] = kGlbBinName;
+      patched["buffers"][0]["byteLength"] = served.size();
+      access.glb_bin = &served;
+    }
+    const std::string patched_text = patched.dump();
+    loaded = loader.LoadASCIIFromString(&model, &err, &warn, patched_text.data(), static_cast<unsigned int>(patched_text.size()), asset.folder);
+  } else if (bin_in_place) {
     bool images_in_views = false;
     if (auto images = asset.document.find("images"); images != asset.document.end() && images->is_array()) {
       for (const json& image : *images) images_in_views |= image.is_object() && image.contains("bufferView");
@@ -527,12 +547,17 @@ Result<std::string> loadBuffers(const SharedBytes& bytes, std::string_view json_
       asset.buffers.push_back(bytes.view(bin.offset, static_cast<size_t>(bin_length)));
       continue;
     }
+    if (is_fallback(n)) {
+      asset.buffers.emplace_back();  // decoded below
+      continue;
+    }
     const uint64_t declared = buffers[n].value("byteLength", uint64_t(0));
     if (model.buffers[n].data.size() < declared) {
       return invalidInput("buffers[" + std::to_string(n) + "]", "has " + std::to_string(model.buffers[n].data.size()) + " bytes, byteLength says " + std::to_string(declared));
     }
     asset.buffers.emplace_back(std::move(model.buffers[n].data));
   }
+  if (Status decoded = decodeMeshoptFallbacks(asset.document, fallbacks, options.max_buffer_bytes, asset.buffers); !decoded.ok()) return decoded;
   return warn;
 }
 

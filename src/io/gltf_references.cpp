@@ -83,7 +83,8 @@ std::string unknownReferencingExtension(const json& document) {
       "KHR_materials_pbrSpecularGlossiness", "KHR_texture_transform", "KHR_texture_basisu",
       "KHR_lights_punctual", "KHR_mesh_quantization", "KHR_xmp_json_ld", "KHR_animation_pointer",
       "KHR_draco_mesh_compression", "EXT_mesh_gpu_instancing", "EXT_texture_webp",
-      "EXT_texture_avif", "EXT_lights_image_based", "FB_ngon_encoding"};
+      "EXT_texture_avif", "EXT_lights_image_based", "FB_ngon_encoding",
+      "EXT_meshopt_compression", "KHR_meshopt_compression"};  // buffers only, handled by the writer
   if (!document.contains("extensionsUsed") || !document["extensionsUsed"].is_array()) return "";
   for (const json& name : document["extensionsUsed"]) {
     if (name.is_string() && !kSafe.count(name.get<std::string>())) return name.get<std::string>();

@@ -12,6 +12,7 @@
 #include "base64.hpp"
 #include "gltf_asset.hpp"
 #include "gltf_layout.hpp"
+#include "gltf_meshopt.hpp"
 #include "gltf_references.hpp"
 #include "rotkey/io/glb.hpp"
 
@@ -278,12 +279,13 @@ class Writer {
       if (buffer >= base_->buffers.size() || offset > base_->buffers[buffer].size() || length > base_->buffers[buffer].size() - offset) {
         return invalidInput("bufferViews[" + std::to_string(n) + "]", "runs past the end of buffer " + std::to_string(buffer));
       }
-      json copied = binary_.addCopy(base_->buffers[buffer].data() + offset, length);
+      Result<json> copied = meshoptExtensionOf(view) != nullptr ? keepCompressedView(view, n) : json(binary_.addCopy(base_->buffers[buffer].data() + offset, length));
+      if (!copied.ok()) return copied.status();
       for (auto& item : view.items()) {
-        if (item.key() != "buffer" && item.key() != "byteOffset" && item.key() != "byteLength") copied[item.key()] = item.value();
+        if (!copied.value().contains(item.key())) copied.value()[item.key()] = item.value();
       }
       view_index[n] = static_cast<int>(views_.size());
-      views_.push_back(copied);
+      views_.push_back(std::move(copied).value());
     }
     forEachBufferViewReference(document_, [&](json& index) {
       const size_t i = index.get<size_t>();
@@ -293,6 +295,31 @@ class Writer {
     accessors_ = document_["accessors"];
     return Status::success();
   }
+
+  // A view compressed with meshopt (mesh data, say) stays compressed: its compressed bytes go
+  // into the binary, and the view itself into a fallback buffer of the output's, which holds no
+  // data (gltfpack lays its output out the same way).
+  Result<json> keepCompressedView(const json& view, size_t n) {
+    const char* name = meshoptExtensionOf(view);
+    json compression = view["extensions"][name];
+    const size_t source = compression.value("buffer", size_t(0));
+    const size_t offset = compression.value("byteOffset", size_t(0));
+    const size_t length = compression.value("byteLength", size_t(0));
+    if (source >= base_->buffers.size() || offset > base_->buffers[source].size() || length > base_->buffers[source].size() - offset) {
+      return invalidInput("bufferViews[" + std::to_string(n) + "].extensions." + name, "runs past the end of buffer " + std::to_string(source));
+    }
+    const json stored = binary_.addCopy(base_->buffers[source].data() + offset, length);
+    compression["buffer"] = 0;
+    compression["byteOffset"] = stored["byteOffset"];
+    json copied = view;
+    copied["extensions"][name] = compression;
+    size_t& fallback = fallback_bytes_[name];
+    copied["buffer"] = std::string(name);  // the fallback buffer's index, once finishBuffers knows it
+    copied["byteOffset"] = fallback;
+    fallback += (view.value("byteLength", size_t(0)) + 3) & ~size_t(3);
+    return copied;
+  }
+  std::map<std::string, size_t> fallback_bytes_;  // by extension name: each a fallback buffer
 
   // External images: embedded into a .glb, as data: URIs into an --embed .gltf, or given a
   // path relative to the output's folder. One outside the input's folder is read only if the
@@ -468,6 +495,7 @@ class Writer {
     else document_["accessors"] = accessors_;
     if (views_.empty()) document_.erase("bufferViews");
     else document_["bufferViews"] = views_;
+    declareMeshoptAsUsed();
     binary_.align();
     if (binary_.size() == 0) {
       document_.erase("buffers");
@@ -489,6 +517,30 @@ class Writer {
       }
     }
     document_["buffers"] = json::array({buffer});
+    for (const auto& [name, bytes] : fallback_bytes_) {
+      const size_t index = document_["buffers"].size();
+      document_["buffers"].push_back({{"byteLength", bytes}, {"extensions", {{name, {{"fallback", true}}}}}});
+      for (json& view : document_["bufferViews"]) {
+        if (view["buffer"].is_string() && view["buffer"].get<std::string>() == name) view["buffer"] = index;
+      }
+    }
+  }
+
+  // A meshopt extension the output has no compressed view of any more (its animation data was
+  // the compressed part) leaves extensionsUsed and extensionsRequired.
+  void declareMeshoptAsUsed() {
+    for (const char* name : {"EXT_meshopt_compression", "KHR_meshopt_compression"}) {
+      if (fallback_bytes_.count(name)) continue;
+      for (const char* list : {"extensionsUsed", "extensionsRequired"}) {
+        if (!document_.contains(list) || !document_[list].is_array()) continue;
+        json kept = json::array();
+        for (const json& used : document_[list]) {
+          if (!(used.is_string() && used.get<std::string>() == name)) kept.push_back(used);
+        }
+        if (kept.empty()) document_.erase(list);
+        else document_[list] = kept;
+      }
+    }
   }
 
   std::string binName() const { return std::filesystem::path(gltfBinPath(options_.output_path)).filename().string(); }

@@ -211,6 +211,43 @@ emit("glb/version_1.glb", GLB[:4] + struct.pack("<I", 1) + GLB[8:], GLB, "GLB he
 emit("glb/bin_shorter_than_buffer.glb", glb(dict(asset(), buffers=[{"byteLength": len(BINARY) + 64}])), GLB, "glTF: Invalid `byteLength'. Must be equal or less than binary size: `byteLength' = 124, binary size = 60")
 emit("glb/no_json_chunk.glb", struct.pack("<III", 0x46546C67, 2, 20) + struct.pack("<II", 0, 0x004E4942), GLB, "GLB chunk 0: the first chunk must be JSON")
 
+# EXT_meshopt_compression, as gltfpack -cc writes it: the three rotations with the QUATERNION
+# filter at 16 bits, then the vertex codec. Made once by npm meshoptimizer 0.18.1's encoder
+# (encodeFilterQuat(q, 3, 8, 16), then encodeVertexBuffer(filtered, 3, 8)).
+MESHOPT_ROTATIONS = bytes.fromhex("a00000013c0000008a8b013c0000008a740000010c0000000300000000000000000000000000000000000000000000000000000000000000ff7f")
+MESHOPT_BINARY = floats(TIMES) + MESHOPT_ROTATIONS
+
+
+def meshopt_asset(**compression):
+    document = asset()
+    document["extensionsUsed"] = ["EXT_meshopt_compression"]
+    document["extensionsRequired"] = ["EXT_meshopt_compression"]
+    document["buffers"] = [{"byteLength": len(MESHOPT_BINARY) + (-len(MESHOPT_BINARY) % 4)},
+                           {"byteLength": 24, "extensions": {"EXT_meshopt_compression": {"fallback": True}}}]
+    ext = {"buffer": 0, "byteOffset": 12, "byteLength": len(MESHOPT_ROTATIONS), "byteStride": 8, "mode": "ATTRIBUTES",
+           "filter": "QUATERNION", "count": 3}
+    ext.update(compression)
+    document["bufferViews"][1] = {"buffer": 1, "byteOffset": 0, "byteLength": 24, "byteStride": 8,
+                                  "extensions": {"EXT_meshopt_compression": ext}}
+    document["accessors"][1].update(componentType=5122, normalized=True)
+    return document
+
+
+MESHOPT_GLB = glb(meshopt_asset(), MESHOPT_BINARY)
+MESHOPT_WHERE = "bufferViews[1].extensions.EXT_meshopt_compression: "
+corrupt = bytearray(MESHOPT_BINARY)
+corrupt[12] = 0x00  # the codec's header byte
+emit("glb/meshopt_corrupt_stream.glb", glb(meshopt_asset(), bytes(corrupt)), MESHOPT_GLB, MESHOPT_WHERE + "the compressed data does not decode (meshoptimizer error -1)")
+emit("glb/meshopt_truncated_stream.glb", glb(meshopt_asset(byteLength=30), MESHOPT_BINARY), MESHOPT_GLB, MESHOPT_WHERE + "the compressed data does not decode (meshoptimizer error -2)")
+emit("glb/meshopt_filter_for_indices.glb", glb(meshopt_asset(mode="TRIANGLES"), MESHOPT_BINARY), MESHOPT_GLB, MESHOPT_WHERE + "filter QUATERNION is only for mode ATTRIBUTES")
+emit("glb/meshopt_filter_stride.glb", glb(meshopt_asset(byteStride=12, count=2), MESHOPT_BINARY), MESHOPT_GLB, MESHOPT_WHERE + "filter QUATERNION does not allow byteStride 12")
+emit("glb/meshopt_count_lie.glb", glb(meshopt_asset(count=300), MESHOPT_BINARY), MESHOPT_GLB, MESHOPT_WHERE + "count 300 of byteStride 8 does not fit the view's 24 bytes")
+emit("glb/meshopt_past_buffer.glb", glb(meshopt_asset(byteOffset=4000), MESHOPT_BINARY), MESHOPT_GLB, MESHOPT_WHERE + "the compressed bytes run past the end of buffer 0")
+emit("glb/meshopt_unknown_mode.glb", glb(meshopt_asset(mode="POINTS", filter="NONE"), MESHOPT_BINARY), MESHOPT_GLB, MESHOPT_WHERE + "unknown mode \"POINTS\" (use ATTRIBUTES, TRIANGLES or INDICES)")
+emit("glb/meshopt_unknown_filter.glb", glb(meshopt_asset(filter="COLOR"), MESHOPT_BINARY), MESHOPT_GLB, MESHOPT_WHERE + "unknown filter COLOR")
+emit("glb/meshopt_huge_fallback.glb", glb(dict(meshopt_asset(), buffers=[{"byteLength": 72}, {"byteLength": 2 ** 40, "extensions": {"EXT_meshopt_compression": {"fallback": True}}}]), MESHOPT_BINARY), MESHOPT_GLB,
+     "buffers[1]: meshopt fallback buffers add up to more than the 4096 MiB rotkey decodes (ROTKEY_MAX_BUFFER_MIB)")
+
 with open(os.path.join(HERE, "cases.json"), "w") as f:
     json.dump(CASES, f, indent=1)
     f.write("\n")

@@ -1,0 +1,118 @@
+"""Inputs compressed with EXT_meshopt_compression, as gltfpack writes them: every variant reads;
+what rotkey decodes is what meshoptimizer's own JavaScript decoder (npm meshoptimizer) decodes;
+compression alone changes nothing that plays; and rewriting such an asset keeps its mesh data
+compressed, byte for byte as it decodes, with the extension declared exactly while it is used."""
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from gltf_oracle import Asset
+from rotkey_test_support import ROTKEY, SOURCE_DIR, assert_no_new_errors, run, validate
+
+DATA = os.path.join(SOURCE_DIR, "tests", "data")
+ASSETS = {
+    "Fox": os.path.join(DATA, "gltf", "bevy", "Fox.glb"),
+    "CesiumMan": os.path.join(DATA, "gltf", "khronos-sample-assets-2024", "CesiumMan", "CesiumMan.glb"),
+}
+DECODER = os.path.join(SOURCE_DIR, "tests", "validator", "meshopt_decode.js")
+EXTENSION = "EXT_meshopt_compression"
+
+
+def gltfpack(source, output, *flags):
+    assert shutil.which("gltfpack"), "gltfpack is a test referee: scripts/install-deps.sh --test installs it"
+    result = subprocess.run(["gltfpack", "-i", str(source), "-o", str(output), *flags], capture_output=True, timeout=300)
+    assert result.returncode == 0, result.stderr.decode()
+    return output
+
+
+def js_decoded(source, output):
+    """The asset with every compressed view decoded by meshoptimizer's JavaScript decoder."""
+    result = subprocess.run(["node", DECODER, str(source), str(output)], capture_output=True, timeout=300)
+    assert result.returncode == 0, result.stderr.decode()
+    return output
+
+
+def largest_differences(a, b):
+    """rotkey diff's max column of every channel, as numbers."""
+    code, out, err = run("diff", a, b)
+    assert code == 0, err
+    rows = [line.split() for line in out.decode().splitlines()[1:] if line.strip()]
+    assert rows
+    return [float(row[-4] if row[-3] == "deg" else row[-3]) for row in rows]
+
+
+def compressed_views(asset):
+    return [n for n, view in enumerate(asset.doc.get("bufferViews", [])) if EXTENSION in view.get("extensions", {})]
+
+
+def mesh_accessors(asset):
+    """The accessors the meshes use (attributes, indices, morph targets), in order."""
+    found = []
+    for mesh in asset.doc.get("meshes", []):
+        for primitive in mesh["primitives"]:
+            found += list(primitive["attributes"].values())
+            if "indices" in primitive:
+                found.append(primitive["indices"])
+            for target in primitive.get("targets", []):
+                found += list(target.values())
+    return found
+
+
+@pytest.mark.parametrize("name", sorted(ASSETS))
+@pytest.mark.parametrize("flags", [["-cc"], ["-cc", "-kn", "-km"], ["-c"], ["-c", "-noq"]], ids=" ".join)
+def test_what_rotkey_decodes_is_what_meshoptimizers_decoder_decodes(tmp_path, name, flags):
+    packed = gltfpack(ASSETS[name], tmp_path / "packed.glb", *flags)
+    assert compressed_views(Asset(str(packed)))
+    code, out, err = run("inspect", packed)
+    assert code == 0, err
+    assert all(d == 0 for d in largest_differences(packed, js_decoded(packed, tmp_path / "decoded.gltf")))
+
+
+@pytest.mark.parametrize("name", sorted(ASSETS))
+def test_lossless_compression_changes_nothing_that_plays(tmp_path, name):
+    plain = gltfpack(ASSETS[name], tmp_path / "plain.glb")
+    compressed = gltfpack(ASSETS[name], tmp_path / "compressed.glb", "-c")
+    assert all(d == 0 for d in largest_differences(compressed, plain))
+
+
+@pytest.mark.parametrize("name", sorted(ASSETS))
+def test_rewriting_keeps_the_mesh_data_compressed_and_as_it_decodes(tmp_path, name):
+    packed = gltfpack(ASSETS[name], tmp_path / "packed.glb", "-cc")
+    for command in (["resample", packed, "-o", tmp_path / "out.glb", "--fps", "30"], ["convert", packed, "-o", tmp_path / "out.glb"],
+                    ["resample", packed, "-o", tmp_path / "out.gltf", "--fps", "30", "--tolerance", "0.5"]):
+        code, _, err = run(*command)
+        assert code == 0, (command, err)
+        output = command[3]
+        reports = validate(packed, output)
+        assert_no_new_errors(reports[str(output)], reports[str(packed)])
+        written = Asset(str(output))
+        assert EXTENSION in written.doc["extensionsUsed"] and EXTENSION in written.doc["extensionsRequired"]
+        assert len(compressed_views(written)) > 0
+        fallbacks = [b for b in written.doc["buffers"] if b.get("extensions", {}).get(EXTENSION, {}).get("fallback")]
+        assert len(fallbacks) == 1 and "uri" not in fallbacks[0]
+        # The meshes decode to what they decoded to before, accessor for accessor.
+        before = Asset(str(js_decoded(packed, tmp_path / "before.gltf")))
+        after = Asset(str(js_decoded(output, tmp_path / "after.gltf"))) if str(output).endswith(".glb") else None
+        if after is not None:
+            for a, b in zip(mesh_accessors(before), mesh_accessors(after)):
+                np.testing.assert_array_equal(before.accessor(a), after.accessor(b))
+        # And what plays is the output's own resampling of what the input plays.
+        assert max(largest_differences(output, packed)) < 0.6
+
+
+def test_an_asset_whose_animation_alone_was_compressed_no_longer_declares_the_extension(tmp_path):
+    clip = tmp_path / "clip.glb"  # CMU 01_01: a skeleton and its motion, no mesh
+    code, _, err = run("convert", os.path.join(DATA, "bvh", "assimp", "01_01.bvh"), "-o", clip, "--scale", "0.056444")
+    assert code == 0, err
+    packed = gltfpack(clip, tmp_path / "packed.glb", "-cc")
+    assert EXTENSION in Asset(str(packed)).doc["extensionsRequired"]
+    out = tmp_path / "out.glb"
+    code, _, err = run("resample", packed, "-o", out, "--fps", "30")
+    assert code == 0, err
+    written = Asset(str(out))
+    assert EXTENSION not in written.doc.get("extensionsUsed", []) and EXTENSION not in written.doc.get("extensionsRequired", [])
+    assert len(written.doc["buffers"]) == 1
+    assert validate(out)[str(out)]["errors"] == 0
