@@ -45,6 +45,11 @@ struct ResampleOptions {
   // rounded already (roundToFloat32). Translation, scale and weights are measured with their
   // values rounded to float32 too.
   bool float32_times = false;
+  // Rotations will be stored as normalised SHORT (glTF output, --quantize): the output keys are
+  // what a player decodes (storedAsSnorm16, not quite unit: storing them again gives the same
+  // integers), the tolerance leaves room for that rounding, and the report measures playback of
+  // the normalised decoded keys.
+  bool quantize_rotations = false;
 };
 
 // Rounds times to the float32 values glTF will store. A curve turning fast samples visibly

@@ -32,6 +32,7 @@ void setupConvert(CLI::App& app, ConvertOptions& options) {
       ->check(positiveNumber());
   convert->add_option("--into", options.into, "Write the tracks into a copy of this .gltf/.glb, matching targets to node names");
   convert->add_flag("--embed", options.embed, "For .gltf output: buffers as data: URIs instead of a .bin file");
+  convert->add_flag("--quantize", options.quantize, "glTF output: rotations as normalised 16-bit integers (at most 0.007 deg off each key)");
   convert->add_option("--scale", options.scale, "BVH input: multiply lengths by this (BVH has no units; 0.01 turns centimetres into metres; default 1)")
       ->check(positiveNumber());
   convert->add_flag("--strict", options.strict, "BVH input: refuse a Frames: count that disagrees with the frame lines");
@@ -49,6 +50,7 @@ int runConvert(const ConvertOptions& options, const CommonOptions& common) {
     return reportError("", {Code::kUsage, "", "glTF stores quaternions; --rotation " + options.rotation + " is for JSON output"});
   }
   if (!options.into.empty() && json_output) return reportError("", {Code::kUsage, "", "--into writes a glTF asset; give a .gltf or .glb output"});
+  if (options.quantize && json_output) return reportError("", {Code::kUsage, "", "--quantize is for glTF output; JSON keeps every number"});
 
   Status spared = io::checkStandardOutputIsNotAnInput({options.input, options.into}, {options.output});
   if (!spared.ok()) return reportError("", spared);
@@ -87,7 +89,7 @@ int runConvert(const ConvertOptions& options, const CommonOptions& common) {
   }
 
   OutputRequest request{options.output, output_format.value(), json_output ? nullptr : input.asset,
-                        choice.value().json, options.embed};
+                        choice.value().json, options.embed, options.quantize};
   Warnings warnings;
   Status written = writeClip(output, request, &warnings);
   for (const std::string& warning : warnings) reportWarning(common, options.output, warning);

@@ -19,6 +19,7 @@ struct ConvertOptions {
   double tolerance_deg = 0.01;
   std::string into;      // --into ASSET: write the tracks into a copy of this glTF/GLB
   bool embed = false;    // .gltf with data: URIs
+  bool quantize = false;  // glTF rotations as normalised SHORT
   bool allow_outside_paths = false;
   double scale = 1.0;   // --scale, for BVH input
   bool strict = false;  // --strict, for BVH input

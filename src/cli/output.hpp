@@ -17,6 +17,7 @@ struct OutputRequest {
   std::shared_ptr<io::GltfAsset> asset;  // glTF output: the asset to write the tracks into
   io::JsonWriteOptions json;
   bool embed = false;
+  bool quantize = false;  // glTF: rotations as normalised SHORT (io::GltfWriteOptions::quantize_rotations)
 };
 
 // The files a clip becomes in the request's format (a .gltf may bring a .bin). Errors:

@@ -18,6 +18,7 @@ struct ResampleArguments {
   std::string report;        // --report FILE|-
   std::string rotation, order, frame, unit;
   bool embed = false;
+  bool quantize = false;  // --quantize
   int threads = 0;  // 0: one per core
   bool allow_outside_paths = false;
   double scale = 1.0;   // --scale, for BVH input

@@ -15,6 +15,7 @@
 #include "rotkey/refine.hpp"
 #include "rotkey/value_error.hpp"
 #include "rotkey/slerp_chain.hpp"
+#include "rotkey/snorm16.hpp"
 
 namespace rotkey {
 namespace {
@@ -823,10 +824,51 @@ ErrorSums measurePlayback(const Track& result, const KeySequence& dense, const C
   return errors;
 }
 
+// measurePlayback for keys stored as normalised SHORT (`played`: them decoded and normalised).
+// A stored key is off the curve by up to kSnorm16RotationErrorRad, and between two neighbouring
+// points that offset can grow the error past theirs by a third-order term, at most θ²/8 of it
+// over an arc of θ between them (docs/numerics.md): each gap between points adds that to the
+// larger of their errors.
+ErrorSums measureStoredPlayback(const Track& played, const KeySequence& dense, const CheckPoints& checks) {
+  ErrorSums errors;
+  std::optional<RotationCurve> played_curve;
+  std::optional<CurveSampler> step_played;
+  const bool slerp_played = played.interpolation == Interpolation::kSlerp;
+  if (!slerp_played) step_played.emplace(played_curve.emplace(played));
+  SlerpPlayback played_slerp(played);
+  // The points in time order: dense keys and check points merged.
+  std::vector<std::pair<double, const Quat*>> points;
+  points.reserve(dense.times.size() + checks.times.size());
+  for (size_t k = 0; k < dense.times.size(); ++k) points.emplace_back(dense.times[k], &dense.values[k]);
+  for (size_t c = 0; c < checks.times.size(); ++c) points.emplace_back(checks.times[c], &checks.values[c]);
+  std::stable_sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  double previous_error = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const auto& [t, intended] = points[i];
+    const double e = angleFromChordSquared(chordSquared(slerp_played ? played_slerp.at(t) : step_played->at(t), *intended));
+    errors.sum_squared += e * e;
+    ++errors.points;
+    double bound = e;
+    if (i > 0) {
+      const double arc = angularDistanceUpperBound(*points[i - 1].second, *intended);
+      bound = std::max(e, previous_error) + kSnorm16RotationErrorRad * arc * arc / 8;
+    }
+    errors.max_rad = std::max(errors.max_rad, bound);
+    previous_error = e;
+  }
+  return errors;
+}
+
 // `rotations`: the track's (its own are not read).
 // `continuous_signs`: see resampleTrack.
-ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations, const std::vector<double>& grid, const ResampleOptions& options,
+ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations, const std::vector<double>& grid, const ResampleOptions& requested,
                                  std::optional<SignReport> continuous_signs = std::nullopt) {
+  // Quantized keys may each be off by kSnorm16RotationErrorRad: the keys are chosen within what
+  // is left of the tolerance (at least half of it), and the playback of the stored keys measured.
+  ResampleOptions options = requested;
+  if (requested.quantize_rotations && requested.tolerance_rad) {
+    options.tolerance_rad = std::max(*requested.tolerance_rad - 2 * kSnorm16RotationErrorRad, 0.5 * *requested.tolerance_rad);
+  }
   ResampledTrack out;
   ResampleReport& report = out.report;
   report.keys_in = track.keyCount();
@@ -884,6 +926,14 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   Track result = resampledTrackWithoutKeys(track, options.method);  // step or slerp, as `step` says
   result.times = std::move(keys.times);
   result.rotations = std::move(keys.values);
+  if (options.quantize_rotations) {
+    Track played = result;  // what a player shows: the stored keys, normalised
+    for (size_t k = 0; k < result.rotations.size(); ++k) {
+      result.rotations[k] = storedAsSnorm16(quatNormalize(result.rotations[k]));
+      played.rotations[k] = quatNormalize(result.rotations[k]);
+    }
+    if (measuring) errors = measureStoredPlayback(played, dense, checks);
+  }
   if (measuring && !errors) errors = measurePlayback(result, dense, checks);
   if (errors) {
     report.max_error_rad = errors->max_rad;
@@ -894,7 +944,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     const double chord = std::sqrt(chordSquaredFromAngle(report.max_error_rad)) + excess;
     report.max_error_rad = angleFromChordSquared(chord * chord);
   }
-  if (options.tolerance_rad && report.max_error_rad > *options.tolerance_rad) report.unmet_error_rad = report.max_error_rad;
+  if (requested.tolerance_rad && report.max_error_rad > *requested.tolerance_rad) report.unmet_error_rad = report.max_error_rad;
   if (!options.measure) report.max_error_rad = report.rms_error_rad = 0;  // only the warning asked
   report.keys_out = result.keyCount();
   out.track = std::move(result);

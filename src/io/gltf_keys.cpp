@@ -8,6 +8,7 @@
 #include "rotkey/io/xyzw.hpp"
 #include "rotkey/number_format.hpp"
 #include "rotkey/platform/memory.hpp"
+#include "rotkey/snorm16.hpp"
 
 namespace rotkey::io {
 namespace {
@@ -92,7 +93,11 @@ bool sameTimes(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
-Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared) {
+bool storesShorts(const Track& track, const GltfWriteOptions& options) {
+  return options.quantize_rotations && track.path == Path::kRotation && track.interpolation != Interpolation::kCubicSpline;
+}
+
+Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared, bool shorts) {
   GltfKeys keys;
   const auto name = [&track] { return "\"" + track.target + "\" " + pathName(track.path); };
   // Values and tangents; unit rotations always fit, and are not looked at.
@@ -106,6 +111,17 @@ Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* share
     keys.times_hash = hashGltfTimes(*keys.times);  // while they are in cache
   }
   const bool cubic = track.interpolation == Interpolation::kCubicSpline;
+  if (shorts) {
+    // Each component as glTF rounds it (x, y, z, w); the keys are unit or storedAsSnorm16's.
+    keys.shorts.resize(track.keyCount() * 4);
+    int16_t* p = keys.shorts.data();
+    for (const Quat& q : track.rotations) {
+      const double length = quatLength(q);
+      const Quat unit = std::fabs(length - 1) < 4.0 / 32767 ? q : q * (1 / length);  // stored keys stay as they are
+      for (double c : {unit.x, unit.y, unit.z, unit.w}) *p++ = snorm16(c);
+    }
+    return keys;
+  }
   if (track.path == Path::kRotation) {
     keys.values.resize(track.keyCount() * 4 * (cubic ? 3 : 1));
     float* p = keys.values.data();

@@ -23,16 +23,26 @@ namespace rotkey::io {
 struct GltfKeys {
   std::shared_ptr<const std::vector<float>> times;
   std::vector<float> values;
-  // Instead of values: how many floats of them the layout leaves room for, to be written into
+  // Instead of values, for rotations stored as normalised SHORT (quantize_rotations).
+  std::vector<int16_t> shorts;
+  // Instead of either: how many bytes of values the layout leaves room for, to be written into
   // the output file later (SharedBytes::reserved).
-  size_t reserved_values = 0;
+  size_t reserved_bytes = 0;
   // hashGltfTimes(*times), where the encoder made the times (and had them in cache); else 0.
   uint64_t times_hash = 0;
+
+  size_t valueCount() const { return values.size() + shorts.size(); }
+  size_t valueBytes() const { return values.size() * sizeof(float) + shorts.size() * sizeof(int16_t); }
+  const void* valueData() const { return shorts.empty() ? static_cast<const void*>(values.data()) : shorts.data(); }
 };
+
+// Whether the writer stores `track`'s values as normalised SHORT under `options`.
+bool storesShorts(const Track& track, const GltfWriteOptions& options);
 
 // Encodes one track; `shared`: times to take instead of the track's own when they are the same.
 // Errors: a value past float32, two times float32 cannot tell apart.
-Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared = nullptr);
+// `shorts`: storesShorts' answer for the track.
+Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared = nullptr, bool shorts = false);
 // A hash of float32 times, equal for lists that compare equal (0 and −0 alike); never 0.
 uint64_t hashGltfTimes(const std::vector<float>& times);
 
@@ -42,7 +52,7 @@ struct GltfLayout {
   std::vector<SharedBytes> binary;     // each piece 4-byte aligned; the last pads the buffer
   uint64_t binary_bytes = 0;           // their sum (the buffer's byteLength)
   std::string binary_path;             // the GLB, or the .bin beside a .gltf; empty when embedded
-  // Per track, when its values are later (GltfKeys::reserved_values): the piece left for them.
+  // Per track, when its values are later (GltfKeys::reserved_bytes): the piece left for them.
   std::vector<std::optional<size_t>> later_pieces;
 };
 

@@ -38,7 +38,8 @@ std::optional<Plan> planLayout(const Clip& shapes, const std::vector<std::shared
   std::vector<GltfKeys> keys(shapes.tracks.size());
   for (size_t n = 0; n < shapes.tracks.size(); ++n) {
     keys[n].times = times[n];
-    keys[n].reserved_values = times[n]->size() * static_cast<size_t>(shapes.tracks[n].valueWidth());
+    const size_t number_bytes = storesShorts(shapes.tracks[n], options) ? sizeof(int16_t) : sizeof(float);
+    keys[n].reserved_bytes = times[n]->size() * static_cast<size_t>(shapes.tracks[n].valueWidth()) * number_bytes;
   }
   Plan plan;
   // The asset is not handed over: its buffers are still to be read.
@@ -93,7 +94,7 @@ class GltfStreamWriter::Ahead {
 
   void put(size_t n, const Track& shape, GltfKeys keys) {
     const Track& planned = plan_.shapes[n];
-    const bool as_planned = keys.times == plan_.times[n] && keys.values.size() == plan_.times[n]->size() * static_cast<size_t>(planned.valueWidth()) &&
+    const bool as_planned = keys.times == plan_.times[n] && keys.valueCount() == plan_.times[n]->size() * static_cast<size_t>(planned.valueWidth()) &&
                             planned.width == shape.width && sameGltfChannel(planned, shape);
     std::vector<Pending> pending;
     {
@@ -105,7 +106,7 @@ class GltfStreamWriter::Ahead {
       if (!failed_.ok()) return;
     }
     for (const Pending& write : pending) {
-      Status written = file_->writeAt(0, base_ + write.offset, write.data, write.floats * sizeof(float));
+      Status written = file_->writeAt(0, base_ + write.offset, write.data, write.bytes);
       if (written.ok()) continue;
       const std::lock_guard<std::mutex> lock(mutex_);
       if (failed_.ok()) failed_ = written;
@@ -151,11 +152,16 @@ class GltfStreamWriter::Ahead {
   Result<std::vector<GltfKeys>> readBackValues() const {
     std::vector<GltfKeys> keys = laterKeys();
     for (size_t n = 0; n < keys.size(); ++n) {
-      Result<std::vector<unsigned char>> bytes = file_->readAt(0, base_ + written_[n].values, written_[n].floats * sizeof(float));
+      Result<std::vector<unsigned char>> bytes = file_->readAt(0, base_ + written_[n].values, written_[n].bytes);
       if (!bytes.ok()) return bytes.status();
-      keys[n].values.resize(written_[n].floats);
-      std::memcpy(keys[n].values.data(), bytes.value().data(), bytes.value().size());
-      keys[n].reserved_values = 0;
+      if (written_[n].shorts) {
+        keys[n].shorts.resize(written_[n].bytes / sizeof(int16_t));
+        std::memcpy(keys[n].shorts.data(), bytes.value().data(), bytes.value().size());
+      } else {
+        keys[n].values.resize(written_[n].bytes / sizeof(float));
+        std::memcpy(keys[n].values.data(), bytes.value().data(), bytes.value().size());
+      }
+      keys[n].reserved_bytes = 0;
     }
     return keys;
   }
@@ -166,14 +172,16 @@ class GltfStreamWriter::Ahead {
     uint64_t times = 0;  // its times, if they were new
     bool times_new = false;
     uint64_t values = 0;
-    size_t floats = 0;  // of values
+    size_t bytes = 0;  // of values
+    bool shorts = false;  // normalised SHORT values, else float32
   };
   // A write to make outside the lock: values are dropped once written.
   struct Pending {
     uint64_t offset;
-    const float* data;
-    size_t floats;
+    const void* data;
+    size_t bytes;
     std::vector<float> owned;
+    std::vector<int16_t> owned_shorts;
   };
 
   Ahead() = default;
@@ -188,17 +196,19 @@ class GltfStreamWriter::Ahead {
     } else {
       written.times = end_;
       written.times_new = true;
-      pending.push_back({end_, keys.times->data(), keys.times->size(), {}});
+      pending.push_back({end_, keys.times->data(), keys.times->size() * sizeof(float), {}, {}});
       end_ += keys.times->size() * sizeof(float);
       times_by_hash_[keys.times_hash].emplace_back(keys.times.get(), written.times);
     }
     times_by_address_.emplace(keys.times.get(), written.times);
     written.values = end_;
-    written.floats = keys.values.size();
-    Pending values{end_, keys.values.data(), written.floats, std::move(keys.values)};  // the buffer moves with the vector
+    written.bytes = keys.valueBytes();
+    written.shorts = !keys.shorts.empty();
+    Pending values{end_, keys.valueData(), written.bytes, std::move(keys.values), std::move(keys.shorts)};  // the buffers move with the vectors
     pending.push_back(std::move(values));
     keys.values = std::vector<float>();
-    end_ += written.floats * sizeof(float);
+    keys.shorts = std::vector<int16_t>();
+    end_ += written.bytes;
   }
 
   // The offset of a list of times placed already (setting keys.times_hash where it has to look
@@ -220,7 +230,7 @@ class GltfStreamWriter::Ahead {
     for (size_t n = 0; n < keys_.size(); ++n) {
       later[n].times = keys_[n].times;
       later[n].times_hash = keys_[n].times_hash;
-      later[n].reserved_values = written_[n].floats;
+      later[n].reserved_bytes = written_[n].bytes;
     }
     return later;
   }
@@ -231,7 +241,7 @@ class GltfStreamWriter::Ahead {
     std::unordered_map<uint64_t, std::pair<const void*, size_t>> in_file;
     for (size_t t = 0; t < written_.size(); ++t) {
       if (written_[t].times_new) in_file[written_[t].times] = {keys_[t].times->data(), keys_[t].times->size() * sizeof(float)};
-      in_file[written_[t].values] = {nullptr, written_[t].floats * sizeof(float)};
+      in_file[written_[t].values] = {nullptr, written_[t].bytes};
     }
     return in_file;
   }
@@ -271,7 +281,7 @@ GltfStreamWriter::GltfStreamWriter(std::shared_ptr<GltfAsset> base, const GltfWr
 GltfStreamWriter::~GltfStreamWriter() = default;
 
 Status GltfStreamWriter::put(size_t n, const Track& track, const SharedGltfTimes* shared) {
-  Result<GltfKeys> keys = encodeGltfKeys(track, shared);
+  Result<GltfKeys> keys = encodeGltfKeys(track, shared, storesShorts(track, options_));
   if (!keys.ok()) return keys.status();
   if (ahead_ != nullptr) {
     ahead_->put(n, track, std::move(keys).value());

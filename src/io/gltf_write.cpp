@@ -366,13 +366,15 @@ class Writer {
     return Status::success();
   }
 
-  // An accessor over `floats` float32 numbers that are `piece`, appended to the binary.
-  size_t addFloatAccessor(SharedBytes piece, size_t floats, int components, const char* type) {
+  // An accessor over `numbers` float32 numbers (or with `shorts`, normalised SHORT) that are
+  // `piece`, appended to the binary.
+  size_t addFloatAccessor(SharedBytes piece, size_t numbers, int components, const char* type, bool shorts = false) {
     json accessor = json::object();
     accessor["bufferView"] = views_.size();
     views_.push_back(binary_.addView(std::move(piece)));
-    accessor["componentType"] = kFloat;
-    accessor["count"] = floats / components;
+    accessor["componentType"] = shorts ? kShort : kFloat;
+    if (shorts) accessor["normalized"] = true;
+    accessor["count"] = numbers / components;
     accessor["type"] = type;
     accessors_.push_back(accessor);
     return accessors_.size() - 1;
@@ -414,7 +416,7 @@ class Writer {
   // The keys of track n: given to the writer, or encoded now (one track's at a time).
   Result<GltfKeys> takeKeys(size_t n) {
     if (!keys_.empty()) return std::move(keys_[n]);
-    return encodeGltfKeys(clip_.tracks[n]);
+    return encodeGltfKeys(clip_.tracks[n], nullptr, storesShorts(clip_.tracks[n], options_));
   }
 
   Status writeAnimations() {
@@ -431,12 +433,18 @@ class Writer {
         const int components = track->path == Path::kRotation ? 4 : (track->path == Path::kWeights ? 1 : 3);
         const size_t track_index = static_cast<size_t>(track - clip_.tracks.data());
         size_t output = 0;
-        if (keys.value().reserved_values > 0) {
+        const bool shorts = storesShorts(*track, options_);
+        if (keys.value().reserved_bytes > 0) {
           // Its binary is a file of its own (or the GLB's tail), written as pieces, not embedded.
           assert(binaryIsAFile());
-          const size_t floats = keys.value().reserved_values;
-          output = addFloatAccessor(SharedBytes::reserved(floats * sizeof(float)), floats, components, type);
+          const size_t bytes = keys.value().reserved_bytes;
+          output = addFloatAccessor(SharedBytes::reserved(bytes), bytes / (shorts ? 2 : 4), components, type, shorts);
           later_pieces_[track_index] = binary_.lastPiece();
+        } else if (shorts) {
+          auto values = std::make_shared<const std::vector<int16_t>>(std::move(keys.value().shorts));
+          const auto* bytes = reinterpret_cast<const unsigned char*>(values->data());
+          const size_t count = values->size();
+          output = addFloatAccessor(SharedBytes(std::move(values), bytes, count * sizeof(int16_t)), count, components, type, true);
         } else {
           auto values = std::make_shared<const std::vector<float>>(std::move(keys.value().values));
           output = addFloatAccessor(std::move(values), components, type);

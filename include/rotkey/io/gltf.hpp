@@ -63,6 +63,9 @@ struct GltfWriteOptions {
   std::string output_path;  // decides the name of the .bin beside a .gltf; "-" embeds
   bool binary = false;      // .glb
   bool embed = false;       // .gltf with data: URIs instead of a .bin
+  // Rotations (but CUBICSPLINE's) as normalised SHORT: keys are written as storedAsSnorm16
+  // rounds them, and keys that are its output keep their integers.
+  bool quantize_rotations = false;
 };
 
 // The files of the output asset: with `base`, a copy of that asset whose animations are

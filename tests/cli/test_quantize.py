@@ -1,0 +1,106 @@
+"""--quantize: rotations stored as normalised SHORT, and the tolerance and the report hold for
+what a player decodes from them. The referee is an independent numpy player (gltf_oracle:
+decode, normalise, slerp) run at 240 Hz plus every key against the input's own playback."""
+import json
+import os
+
+import numpy as np
+import pytest
+
+from gltf_oracle import Asset, rotation_angles, sample_many
+from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, run, validate
+
+DATA = os.path.join(SOURCE_DIR, "tests", "data")
+SOURCES = {
+    "Fox": os.path.join(DATA, "gltf", "bevy", "Fox.glb"),
+    "CesiumMan": os.path.join(DATA, "gltf", "khronos-sample-assets-2024", "CesiumMan", "CesiumMan.glb"),
+}
+
+
+def glb_of(tmp_path, name):
+    if name != "CMU 01_01":
+        return SOURCES[name]
+    clip = tmp_path / "clip.glb"
+    code, _, err = run("convert", os.path.join(DATA, "bvh", "assimp", "01_01.bvh"), "-o", clip, "--scale", "0.056444")
+    assert code == 0, err
+    return clip
+
+
+def played_errors(output, source):
+    """Per output rotation channel: the largest angle (rad) between the output's playback and
+    the input's, at 240 Hz and at every key of either."""
+    inputs = {(c["animation"], c["node"]): c for c in Asset(str(source)).channels() if c["path"] == "rotation"}
+    errors = []
+    for c in Asset(str(output)).channels():
+        if c["path"] != "rotation":
+            continue
+        reference = inputs[(c["animation"], c["node"])]
+        t0, t1 = reference["times"][0], reference["times"][-1]
+        ts = np.unique(np.concatenate([np.linspace(t0, t1, int((t1 - t0) * 240) + 2), reference["times"], c["times"]]))
+        errors.append(((c["animation"], c["node"]), rotation_angles(sample_many(c, ts), sample_many(reference, ts)).max()))
+    return errors
+
+
+@pytest.mark.parametrize("name", ["Fox", "CesiumMan", "CMU 01_01"])
+@pytest.mark.parametrize("options", [["--fps", "30", "--tolerance", "0.1"], ["--fps", "60", "--tolerance", "0.02"], ["--fps", "24"]],
+                         ids=" ".join)
+def test_quantized_rotations_play_within_the_tolerance_and_the_report(tmp_path, name, options):
+    source = glb_of(tmp_path, name)
+    out, report = tmp_path / "out.glb", tmp_path / "report.json"
+    code, _, err = run("resample", source, "-o", out, "--quantize", "--report", report, *options)
+    assert code == 0, err
+    written = Asset(str(out))
+    rotation_outputs = {s["output"] for a in written.doc["animations"] for ch in a["channels"] if ch["target"]["path"] == "rotation"
+                        for s in [a["samplers"][ch["sampler"]]]}
+    assert rotation_outputs and all(written.doc["accessors"][i]["componentType"] == 5122 and written.doc["accessors"][i]["normalized"]
+                                    for i in rotation_outputs)
+    assert validate(out)[str(out)]["errors"] == 0
+    channels = json.load(open(report))
+    channels = channels["channels"] if isinstance(channels, dict) else channels
+    worst_report = max(c["max_error_deg"] for c in channels if c.get("path") == "rotation")
+    worst_played = np.degrees(max(e for _, e in played_errors(out, source)))
+    # The report is a bound: never below what a player shows, but for 1e-6 deg (2e-8 rad, the
+    # order of rotkey's series slerp and of float32 times against numpy's double player).
+    assert worst_played <= worst_report + 1e-6
+    if "--tolerance" in options:
+        assert worst_report <= float(options[options.index("--tolerance") + 1])
+
+
+def test_without_a_tolerance_the_report_includes_the_rounding(tmp_path):
+    # Resampled at its own key times, the Fox's rotations are its keys: all the error is storage.
+    source = SOURCES["Fox"]
+    times = ",".join(repr(float(t)) for t in Asset(str(source)).channels()[0]["times"])
+    report = tmp_path / "report.json"
+    code, _, err = run("resample", source, "-o", tmp_path / "out.glb", "--quantize", "--times", times, "--report", report)
+    assert code == 0, err
+    channels = json.load(open(report))
+    channels = channels["channels"] if isinstance(channels, dict) else channels
+    first = [c for c in channels if c.get("path") == "rotation" and c["animation"] == channels[0]["animation"]]
+    assert 0 < max(c["max_error_deg"] for c in first) <= np.degrees(4 / 32767)
+
+
+def test_quantize_is_refused_for_json_output(tmp_path):
+    code, _, err = run("resample", SOURCES["Fox"], "-o", tmp_path / "out.json", "--fps", "30", "--quantize")
+    assert code == 1 and "--quantize is for glTF output" in err
+    code, _, err = run("convert", SOURCES["Fox"], "-o", tmp_path / "out.json", "--quantize")
+    assert code == 1 and "--quantize is for glTF output" in err
+    assert os.listdir(tmp_path) == []
+
+
+def test_a_big_quantized_output_is_the_same_written_ahead_or_to_a_stream(tmp_path):
+    # 60 channels of 4,000 keys: a binary over 1 MiB, written while the channels are resampled.
+    times = (np.arange(4000) / 30.0).tolist()
+    tracks = []
+    for n in range(60):
+        angle = np.sin(np.arange(4000) * (0.01 + 0.001 * n))
+        quats = np.stack([np.sin(angle / 2) * 0.6, np.sin(angle / 2) * 0.8, np.zeros(4000), np.cos(angle / 2)], axis=1)
+        tracks.append({"target": f"J{n}", "rotation": "quaternion", "times": times, "values": quats.tolist()})
+    clip = tmp_path / "clip.json"
+    clip.write_text(json.dumps({"version": 1, "tracks": tracks}))
+    code, _, err = run("-v", "resample", clip, "-o", tmp_path / "file.glb", "--fps", "30", "--quantize")
+    assert code == 0 and "written while the channels were resampled" in err, err
+    code, streamed, err = run("resample", clip, "-o", "-", "--to", "glb", "--fps", "30", "--quantize")
+    assert code == 0, err
+    assert streamed == (tmp_path / "file.glb").read_bytes()
+    report = validate(tmp_path / "file.glb")[str(tmp_path / "file.glb")]
+    assert_no_new_errors(report)
