@@ -3,6 +3,7 @@
 // more), optionally reduced to fewer keys within a guaranteed error.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,15 @@ constexpr double kMinRefineSeconds = 1e-5;
 // and the reported largest error includes it: a bound, at most this far above the truth.
 constexpr double kMeasureSlackRad = 2e-5;
 
+// Rotation keys stored in fewer bits than float32 (--quantize, --compress): what a player
+// decodes of a unit key at each precision the storage offers, the coarsest first. Resampling
+// takes the coarsest whose keys stay within a quarter of the tolerance (without one, the finest)
+// and reports it (ResampleReport::storage_precision). `decoded` must be deterministic.
+struct RotationStorage {
+  std::vector<int> precisions;
+  std::function<Quat(const Quat& unit, int precision)> decoded;
+};
+
 struct ResampleOptions {
   // How to fill between the input keys (kLinear: in the track's own representation, per-angle
   // for Euler keys); none: what the track itself means, its own interpolation.
@@ -45,11 +55,10 @@ struct ResampleOptions {
   // rounded already (roundToFloat32). Translation, scale and weights are measured with their
   // values rounded to float32 too.
   bool float32_times = false;
-  // Rotations will be stored as normalised SHORT (glTF output, --quantize): the output keys are
-  // what a player decodes (storedAsSnorm16, not quite unit: storing them again gives the same
-  // integers), the tolerance leaves room for that rounding, and the report measures playback of
-  // the normalised decoded keys.
-  bool quantize_rotations = false;
+  // How rotations will be stored (glTF output), when not as float32: the keys are chosen
+  // within what the storage leaves of the tolerance, and the report measures what a player
+  // shows of the stored keys.
+  std::optional<RotationStorage> storage;
 };
 
 // Rounds times to the float32 values glTF will store. A curve turning fast samples visibly
@@ -65,6 +74,8 @@ struct ResampleReport {
   // a tolerance within it when met), the RMS over the check points.
   double max_error_rad = 0;
   double rms_error_rad = 0;
+  // With ResampleOptions::storage: the precision taken for the track's rotations; else 0.
+  int storage_precision = 0;
   // Translation, scale, weights: the same as a distance in the channel's units (value_error.hpp).
   double max_distance = 0;
   double rms_distance = 0;

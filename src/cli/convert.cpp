@@ -33,6 +33,7 @@ void setupConvert(CLI::App& app, ConvertOptions& options) {
   convert->add_option("--into", options.into, "Write the tracks into a copy of this .gltf/.glb, matching targets to node names");
   convert->add_flag("--embed", options.embed, "For .gltf output: buffers as data: URIs instead of a .bin file");
   convert->add_flag("--quantize", options.quantize, "glTF output: rotations as normalised 16-bit integers (at most 0.007 deg off each key)");
+  convert->add_flag("--compress", options.compress, "glTF output: animation data compressed with EXT_meshopt_compression (implies --quantize)");
   convert->add_option("--scale", options.scale, "BVH input: multiply lengths by this (BVH has no units; 0.01 turns centimetres into metres; default 1)")
       ->check(positiveNumber());
   convert->add_flag("--strict", options.strict, "BVH input: refuse a Frames: count that disagrees with the frame lines");
@@ -50,7 +51,9 @@ int runConvert(const ConvertOptions& options, const CommonOptions& common) {
     return reportError("", {Code::kUsage, "", "glTF stores quaternions; --rotation " + options.rotation + " is for JSON output"});
   }
   if (!options.into.empty() && json_output) return reportError("", {Code::kUsage, "", "--into writes a glTF asset; give a .gltf or .glb output"});
-  if (options.quantize && json_output) return reportError("", {Code::kUsage, "", "--quantize is for glTF output; JSON keeps every number"});
+  if ((options.quantize || options.compress) && json_output) {
+    return reportError("", {Code::kUsage, "", std::string(options.compress ? "--compress" : "--quantize") + " is for glTF output; JSON keeps every number"});
+  }
 
   Status spared = io::checkStandardOutputIsNotAnInput({options.input, options.into}, {options.output});
   if (!spared.ok()) return reportError("", spared);
@@ -89,7 +92,7 @@ int runConvert(const ConvertOptions& options, const CommonOptions& common) {
   }
 
   OutputRequest request{options.output, output_format.value(), json_output ? nullptr : input.asset,
-                        choice.value().json, options.embed, options.quantize};
+                        choice.value().json, options.embed, options.quantize, options.compress};
   Warnings warnings;
   Status written = writeClip(output, request, &warnings);
   for (const std::string& warning : warnings) reportWarning(common, options.output, warning);

@@ -20,6 +20,7 @@ struct ConvertOptions {
   std::string into;      // --into ASSET: write the tracks into a copy of this glTF/GLB
   bool embed = false;    // .gltf with data: URIs
   bool quantize = false;  // glTF rotations as normalised SHORT
+  bool compress = false;  // glTF animation data in EXT_meshopt_compression (implies quantize)
   bool allow_outside_paths = false;
   double scale = 1.0;   // --scale, for BVH input
   bool strict = false;  // --strict, for BVH input

@@ -3,7 +3,7 @@
 namespace rotkey::cli {
 
 io::GltfWriteOptions gltfWriteOptions(const OutputRequest& request) {
-  return {request.path, request.format == io::Format::kGlb, request.embed, request.quantize};
+  return {request.path, request.format == io::Format::kGlb, request.embed, request.quantize || request.compress, request.compress};
 }
 
 Result<std::vector<io::OutputFile>> clipFiles(const Clip& clip, const OutputRequest& request, Warnings* warnings) {

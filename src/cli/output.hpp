@@ -18,6 +18,7 @@ struct OutputRequest {
   io::JsonWriteOptions json;
   bool embed = false;
   bool quantize = false;  // glTF: rotations as normalised SHORT (io::GltfWriteOptions::quantize_rotations)
+  bool compress = false;  // glTF: animation data in EXT_meshopt_compression (io::GltfWriteOptions::compress)
 };
 
 // The files a clip becomes in the request's format (a .gltf may bring a .bin). Errors:

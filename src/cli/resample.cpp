@@ -104,7 +104,7 @@ Status resampleChannels(const ChannelWork& work, size_t threads, std::vector<Tra
       // Its rotations become the curve's keys; the rest of the track stays for what follows.
       results[n] = resampleTrack(std::move(track), work.grids.at(animationKey(track)), work.options, std::move(continuous_signs));
       if (work.writer != nullptr) {
-        encode_errors[n] = work.writer->put(n, results[n].track, &work.shared_times.at(animationKey(track)));
+        encode_errors[n] = work.writer->put(n, results[n].track, &work.shared_times.at(animationKey(track)), results[n].report.storage_precision);
         results[n].track = emptyLike(results[n].track);  // its doubles are done with
       }
       track = emptyLike(track);  // the input's keys are done with: input and output are not both held
@@ -149,8 +149,10 @@ Result<ResampleRequest> parseRequest(const ResampleArguments& args) {
   if (!output_format.ok()) return output_format.status();
   request.output_format = output_format.value();
   request.options.float32_times = request.output_format != io::Format::kJson;
-  if (args.quantize && !request.options.float32_times) return usage("--quantize is for glTF output; JSON keeps every number");
-  request.options.quantize_rotations = args.quantize;
+  if ((args.quantize || args.compress) && !request.options.float32_times) {
+    return usage(std::string(args.compress ? "--compress" : "--quantize") + " is for glTF output; JSON keeps every number");
+  }
+  request.options.storage = io::rotationStorage({args.output, request.output_format == io::Format::kGlb, args.embed, args.quantize || args.compress, args.compress});
   Result<RotationChoice> choice = parseRotationOptions(args.rotation, args.order, args.frame, args.unit);
   if (!choice.ok()) return choice.status();
   request.rotation = std::move(choice).value();
@@ -181,7 +183,7 @@ Result<std::map<std::string, io::SharedGltfTimes>> float32Grids(std::map<std::st
 // grid time, so that a big output is written while the channels are done.
 std::unique_ptr<io::GltfStreamWriter> gltfWriter(const ResampleArguments& args, const ResampleRequest& request, LoadedInput& input,
                                                  const std::map<std::string, io::SharedGltfTimes>& shared_times) {
-  const io::GltfWriteOptions options{args.output, request.output_format == io::Format::kGlb, args.embed, args.quantize};
+  const io::GltfWriteOptions options{args.output, request.output_format == io::Format::kGlb, args.embed, args.quantize || args.compress, args.compress};
   const std::vector<Track>& tracks = input.clip.tracks;
   // --method source is written after the channels, as when writing ahead was first measured.
   if (request.options.method == Interpolation::kLinear) return std::make_unique<io::GltfStreamWriter>(std::move(input.asset), options, tracks.size());
@@ -237,6 +239,7 @@ void setupResample(CLI::App& app, ResampleArguments& options) {
   resample->add_flag("--embed", options.embed, "For .gltf output: buffers as data: URIs instead of a .bin file");
   resample->add_flag("--quantize", options.quantize,
                      "glTF output: rotations as normalised 16-bit integers; --tolerance and the report include the rounding");
+  resample->add_flag("--compress", options.compress, "glTF output: animation data compressed with EXT_meshopt_compression (implies --quantize)");
   resample->add_option("--scale", options.scale, "BVH input: multiply lengths by this (BVH has no units; 0.01 turns centimetres into metres; default 1)")
       ->check(positiveNumber());
   resample->add_flag("--strict", options.strict, "BVH input: refuse a Frames: count that disagrees with the frame lines");

@@ -19,6 +19,7 @@ struct ResampleArguments {
   std::string rotation, order, frame, unit;
   bool embed = false;
   bool quantize = false;  // --quantize
+  bool compress = false;  // --compress (implies quantize)
   int threads = 0;  // 0: one per core
   bool allow_outside_paths = false;
   double scale = 1.0;   // --scale, for BVH input

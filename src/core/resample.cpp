@@ -15,7 +15,6 @@
 #include "rotkey/refine.hpp"
 #include "rotkey/value_error.hpp"
 #include "rotkey/slerp_chain.hpp"
-#include "rotkey/snorm16.hpp"
 
 namespace rotkey {
 namespace {
@@ -824,12 +823,42 @@ ErrorSums measurePlayback(const Track& result, const KeySequence& dense, const C
   return errors;
 }
 
-// measurePlayback for keys stored as normalised SHORT (`played`: them decoded and normalised).
-// A stored key is off the curve by up to kSnorm16RotationErrorRad, and between two neighbouring
+// The precision a track's rotations are stored at, and how far a stored key can be from its
+// own: the largest offset among (up to 256 of) the input keys at that precision, with half of it
+// again for keys elsewhere on the sphere (an allowance for choosing the keys; the report
+// measures the stored keys themselves).
+struct StoragePlan {
+  int precision = 0;  // 0: float32
+  double allowance_rad = 0;
+};
+
+StoragePlan planStorage(const ResampleOptions& options, const std::vector<Quat>& keys) {
+  if (!options.storage || options.storage->precisions.empty()) return {};
+  const RotationStorage& storage = *options.storage;
+  // At most 256 keys, spread over the track: the storage's error hardly depends on the key.
+  const size_t step = std::max<size_t>(1, keys.size() / 256);
+  const auto allowance = [&](int precision) {
+    double worst = 0;
+    for (size_t k = 0; k < keys.size(); k += step) {
+      const Quat unit = quatNormalize(keys[k]);
+      worst = std::max(worst, angularDistance(quatNormalize(storage.decoded(unit, precision)), unit));
+    }
+    return 1.5 * worst;
+  };
+  if (!options.tolerance_rad) return {storage.precisions.back(), allowance(storage.precisions.back())};
+  for (int precision : storage.precisions) {
+    const double a = allowance(precision);
+    if (a <= 0.25 * *options.tolerance_rad || precision == storage.precisions.back()) return {precision, a};
+  }
+  return {};
+}
+
+// measurePlayback for stored keys (`played`: them decoded and normalised). A stored key is off
+// its own by up to `offset`, and between two neighbouring
 // points that offset can grow the error past theirs by a third-order term, at most θ²/8 of it
 // over an arc of θ between them (docs/numerics.md): each gap between points adds that to the
 // larger of their errors.
-ErrorSums measureStoredPlayback(const Track& played, const KeySequence& dense, const CheckPoints& checks) {
+ErrorSums measureStoredPlayback(const Track& played, const KeySequence& dense, const CheckPoints& checks, double offset) {
   ErrorSums errors;
   std::optional<RotationCurve> played_curve;
   std::optional<CurveSampler> step_played;
@@ -851,7 +880,7 @@ ErrorSums measureStoredPlayback(const Track& played, const KeySequence& dense, c
     double bound = e;
     if (i > 0) {
       const double arc = angularDistanceUpperBound(*points[i - 1].second, *intended);
-      bound = std::max(e, previous_error) + kSnorm16RotationErrorRad * arc * arc / 8;
+      bound = std::max(e, previous_error) + offset * arc * arc / 8;
     }
     errors.max_rad = std::max(errors.max_rad, bound);
     previous_error = e;
@@ -863,11 +892,12 @@ ErrorSums measureStoredPlayback(const Track& played, const KeySequence& dense, c
 // `continuous_signs`: see resampleTrack.
 ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations, const std::vector<double>& grid, const ResampleOptions& requested,
                                  std::optional<SignReport> continuous_signs = std::nullopt) {
-  // Quantized keys may each be off by kSnorm16RotationErrorRad: the keys are chosen within what
-  // is left of the tolerance (at least half of it), and the playback of the stored keys measured.
+  // Stored keys may each be off the curve: the keys are chosen within what the storage leaves
+  // of the tolerance, and the playback of the stored keys is measured.
   ResampleOptions options = requested;
-  if (requested.quantize_rotations && requested.tolerance_rad) {
-    options.tolerance_rad = std::max(*requested.tolerance_rad - 2 * kSnorm16RotationErrorRad, 0.5 * *requested.tolerance_rad);
+  const StoragePlan storage = planStorage(requested, rotations);
+  if (requested.tolerance_rad && storage.precision != 0) {
+    options.tolerance_rad = std::max(*requested.tolerance_rad - 2 * storage.allowance_rad, 0.5 * *requested.tolerance_rad);
   }
   ResampledTrack out;
   ResampleReport& report = out.report;
@@ -926,13 +956,16 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   Track result = resampledTrackWithoutKeys(track, options.method);  // step or slerp, as `step` says
   result.times = std::move(keys.times);
   result.rotations = std::move(keys.values);
-  if (options.quantize_rotations) {
-    Track played = result;  // what a player shows: the stored keys, normalised
+  if (storage.precision != 0) report.storage_precision = storage.precision;
+  if (storage.precision != 0 && measuring) {
+    Track played = result;  // what a player shows: the stored keys, decoded and normalised
+    double offset = 0;      // the largest of the stored keys from their own
     for (size_t k = 0; k < result.rotations.size(); ++k) {
-      result.rotations[k] = storedAsSnorm16(quatNormalize(result.rotations[k]));
-      played.rotations[k] = quatNormalize(result.rotations[k]);
+      const Quat unit = quatNormalize(result.rotations[k]);
+      played.rotations[k] = quatNormalize(options.storage->decoded(unit, storage.precision));
+      offset = std::max(offset, angularDistance(played.rotations[k], unit));
     }
-    if (measuring) errors = measureStoredPlayback(played, dense, checks);
+    errors = measureStoredPlayback(played, dense, checks, offset);
   }
   if (measuring && !errors) errors = measurePlayback(result, dense, checks);
   if (errors) {

@@ -5,6 +5,7 @@
 
 #include "rotkey/interpolate.hpp"
 #include "gltf_layout.hpp"
+#include "gltf_meshopt.hpp"
 #include "rotkey/io/xyzw.hpp"
 #include "rotkey/number_format.hpp"
 #include "rotkey/platform/memory.hpp"
@@ -93,11 +94,27 @@ bool sameTimes(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
+std::optional<RotationStorage> rotationStorage(const GltfWriteOptions& options) {
+  if (options.compress) {
+    RotationStorage storage;
+    for (int bits = 8; bits <= 16; ++bits) storage.precisions.push_back(bits);
+    storage.decoded = [](const Quat& unit, int bits) {
+      const double wxyz[4] = {unit.w, unit.x, unit.y, unit.z};
+      double decoded[4];
+      meshoptQuatRoundTrip(wxyz, bits, decoded);
+      return Quat(decoded[0], decoded[1], decoded[2], decoded[3]);
+    };
+    return storage;
+  }
+  if (options.quantize_rotations) return RotationStorage{{16}, [](const Quat& unit, int) { return storedAsSnorm16(unit); }};
+  return std::nullopt;
+}
+
 bool storesShorts(const Track& track, const GltfWriteOptions& options) {
   return options.quantize_rotations && track.path == Path::kRotation && track.interpolation != Interpolation::kCubicSpline;
 }
 
-Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared, bool shorts) {
+Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared, bool shorts, int filter_bits) {
   GltfKeys keys;
   const auto name = [&track] { return "\"" + track.target + "\" " + pathName(track.path); };
   // Values and tangents; unit rotations always fit, and are not looked at.
@@ -111,6 +128,14 @@ Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* share
     keys.times_hash = hashGltfTimes(*keys.times);  // while they are in cache
   }
   const bool cubic = track.interpolation == Interpolation::kCubicSpline;
+  if (shorts && filter_bits > 0) {
+    // Float32 unit keys for meshoptimizer's QUATERNION filter, which the layout applies.
+    keys.filter_bits = filter_bits;
+    keys.values.resize(track.keyCount() * 4);
+    float* p = keys.values.data();
+    for (const Quat& q : track.rotations) xyzwFromQuat(q * (1 / quatLength(q)), p), p += 4;
+    return keys;
+  }
   if (shorts) {
     // Each component as glTF rounds it (x, y, z, w); the keys are unit or storedAsSnorm16's.
     keys.shorts.resize(track.keyCount() * 4);

@@ -25,6 +25,9 @@ struct GltfKeys {
   std::vector<float> values;
   // Instead of values, for rotations stored as normalised SHORT (quantize_rotations).
   std::vector<int16_t> shorts;
+  // With compress: rotations go through meshoptimizer's QUATERNION filter at these bits, from
+  // `values` (float32 unit quaternions); 0 for none.
+  int filter_bits = 0;
   // Instead of either: how many bytes of values the layout leaves room for, to be written into
   // the output file later (SharedBytes::reserved).
   size_t reserved_bytes = 0;
@@ -41,8 +44,9 @@ bool storesShorts(const Track& track, const GltfWriteOptions& options);
 
 // Encodes one track; `shared`: times to take instead of the track's own when they are the same.
 // Errors: a value past float32, two times float32 cannot tell apart.
-// `shorts`: storesShorts' answer for the track.
-Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared = nullptr, bool shorts = false);
+// `shorts`: storesShorts' answer for the track; `filter_bits`: the QUATERNION filter's bits
+// for a compressed output (the track's ResampleReport::storage_precision), or 0.
+Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared = nullptr, bool shorts = false, int filter_bits = 0);
 // A hash of float32 times, equal for lists that compare equal (0 and −0 alike); never 0.
 uint64_t hashGltfTimes(const std::vector<float>& times);
 

@@ -125,4 +125,25 @@ Status decodeMeshoptFallbacks(const json& document, const std::vector<size_t>& f
   return Status::success();
 }
 
+std::vector<unsigned char> encodeMeshoptQuaternions(const float* xyzw, size_t count, int bits) {
+  std::vector<int16_t> filtered(count * 4);
+  meshopt_encodeFilterQuat(filtered.data(), count, 4 * sizeof(int16_t), bits, xyzw);
+  return encodeMeshoptAttributes(reinterpret_cast<const unsigned char*>(filtered.data()), count, 4 * sizeof(int16_t));
+}
+
+void meshoptQuatRoundTrip(const double* wxyz, int bits, double* decoded_wxyz) {
+  const float xyzw[4] = {static_cast<float>(wxyz[1]), static_cast<float>(wxyz[2]), static_cast<float>(wxyz[3]), static_cast<float>(wxyz[0])};
+  int16_t stored[4];
+  meshopt_encodeFilterQuat(stored, 1, sizeof stored, bits, xyzw);
+  meshopt_decodeFilterQuat(stored, 1, sizeof stored);
+  for (int c = 0; c < 4; ++c) decoded_wxyz[(c + 1) % 4] = std::max(stored[c] / 32767.0, -1.0);
+}
+
+std::vector<unsigned char> encodeMeshoptAttributes(const unsigned char* data, size_t count, size_t stride) {
+  meshopt_encodeVertexVersion(0);
+  std::vector<unsigned char> encoded(meshopt_encodeVertexBufferBound(count, stride));
+  encoded.resize(meshopt_encodeVertexBuffer(encoded.data(), encoded.size(), data, count, stride));
+  return encoded;
+}
+
 }  // namespace rotkey::io

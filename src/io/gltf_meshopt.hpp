@@ -30,4 +30,16 @@ std::vector<size_t> meshoptFallbackBuffers(const nlohmann::ordered_json& documen
 Status decodeMeshoptFallbacks(const nlohmann::ordered_json& document, const std::vector<size_t>& fallbacks, size_t max_bytes,
                               std::vector<SharedBytes>& buffers);
 
+// `count` elements of `stride` bytes (a multiple of 4, at most 256) in meshoptimizer's vertex
+// codec (version 0, which every decoder reads), for a view in ATTRIBUTES mode.
+std::vector<unsigned char> encodeMeshoptAttributes(const unsigned char* data, size_t count, size_t stride);
+
+// `count` unit quaternions (x, y, z, w float32) through the QUATERNION filter at `bits`, then the
+// vertex codec: a view of count × 8 bytes (normalised SHORT) in ATTRIBUTES mode.
+std::vector<unsigned char> encodeMeshoptQuaternions(const float* xyzw, size_t count, int bits);
+
+// A unit quaternion (w, x, y, z) through meshoptimizer's QUATERNION filter at `bits` (4 to 16)
+// and back, as a player decodes it: what the filter stores of it, exactly.
+void meshoptQuatRoundTrip(const double* wxyz, int bits, double* decoded_wxyz);
+
 }  // namespace rotkey::io

@@ -33,7 +33,7 @@ struct Plan {
 // the work (an embedded binary, one under kMinBinaryBytes, a layout the writer refuses).
 std::optional<Plan> planLayout(const Clip& shapes, const std::vector<std::shared_ptr<const std::vector<float>>>& times, const GltfAsset* base,
                                const GltfWriteOptions& options) {
-  if (shapes.tracks.empty() || (!options.binary && (options.embed || options.output_path == "-"))) return std::nullopt;
+  if (shapes.tracks.empty() || options.compress || (!options.binary && (options.embed || options.output_path == "-"))) return std::nullopt;
   assert(times.size() == shapes.tracks.size());
   std::vector<GltfKeys> keys(shapes.tracks.size());
   for (size_t n = 0; n < shapes.tracks.size(); ++n) {
@@ -280,8 +280,9 @@ GltfStreamWriter::GltfStreamWriter(std::shared_ptr<GltfAsset> base, const GltfWr
 
 GltfStreamWriter::~GltfStreamWriter() = default;
 
-Status GltfStreamWriter::put(size_t n, const Track& track, const SharedGltfTimes* shared) {
-  Result<GltfKeys> keys = encodeGltfKeys(track, shared, storesShorts(track, options_));
+Status GltfStreamWriter::put(size_t n, const Track& track, const SharedGltfTimes* shared, int precision) {
+  const bool shorts = storesShorts(track, options_);
+  Result<GltfKeys> keys = encodeGltfKeys(track, shared, shorts, shorts && options_.compress ? precision : 0);
   if (!keys.ok()) return keys.status();
   if (ahead_ != nullptr) {
     ahead_->put(n, track, std::move(keys).value());

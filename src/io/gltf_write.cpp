@@ -319,6 +319,35 @@ class Writer {
     fallback += (view.value("byteLength", size_t(0)) + 3) & ~size_t(3);
     return copied;
   }
+  // `piece` (count elements of `stride` bytes) compressed into the binary, its view in the
+  // fallback buffer.
+  json addCompressedView(const SharedBytes& piece, size_t count, size_t stride) {
+    assert(!piece.isReserved() && "a compressed output is laid out after the channels");
+    const char* name = "EXT_meshopt_compression";
+    const json stored = binary_.addView(SharedBytes(encodeMeshoptAttributes(piece.data(), count, stride)));
+    size_t& fallback = fallback_bytes_[name];
+    json view = {{"buffer", name}, {"byteOffset", fallback}, {"byteLength", piece.size()}};
+    view["extensions"][name] = {{"buffer", 0}, {"byteOffset", stored["byteOffset"]}, {"byteLength", stored["byteLength"]},
+                                {"byteStride", stride}, {"mode", "ATTRIBUTES"}, {"count", count}};
+    fallback += (piece.size() + 3) & ~size_t(3);
+    return view;
+  }
+  // Rotations (x, y, z, w float32, unit) through meshoptimizer's QUATERNION filter at `bits`:
+  // a SHORT normalized accessor whose view holds what the filter decodes to.
+  size_t addFilteredQuatAccessor(const std::vector<float>& xyzw, int bits) {
+    const char* name = "EXT_meshopt_compression";
+    const size_t count = xyzw.size() / 4, stride = 4 * sizeof(int16_t);
+    const json stored = binary_.addView(SharedBytes(encodeMeshoptQuaternions(xyzw.data(), count, bits)));
+    size_t& fallback = fallback_bytes_[name];
+    json view = {{"buffer", name}, {"byteOffset", fallback}, {"byteLength", count * stride}};
+    view["extensions"][name] = {{"buffer", 0}, {"byteOffset", stored["byteOffset"]}, {"byteLength", stored["byteLength"]},
+                                {"byteStride", stride}, {"mode", "ATTRIBUTES"}, {"filter", "QUATERNION"}, {"count", count}};
+    fallback += count * stride;
+    json accessor = {{"bufferView", views_.size()}, {"componentType", kShort}, {"normalized", true}, {"count", count}, {"type", "VEC4"}};
+    views_.push_back(view);
+    accessors_.push_back(accessor);
+    return accessors_.size() - 1;
+  }
   std::map<std::string, size_t> fallback_bytes_;  // by extension name: each a fallback buffer
 
   // External images: embedded into a .glb, as data: URIs into an --embed .gltf, or given a
@@ -371,7 +400,8 @@ class Writer {
   size_t addFloatAccessor(SharedBytes piece, size_t numbers, int components, const char* type, bool shorts = false) {
     json accessor = json::object();
     accessor["bufferView"] = views_.size();
-    views_.push_back(binary_.addView(std::move(piece)));
+    const size_t stride = static_cast<size_t>(components) * (shorts ? sizeof(int16_t) : sizeof(float));
+    views_.push_back(options_.compress ? addCompressedView(piece, numbers / components, stride) : binary_.addView(std::move(piece)));
     accessor["componentType"] = shorts ? kShort : kFloat;
     if (shorts) accessor["normalized"] = true;
     accessor["count"] = numbers / components;
@@ -440,6 +470,8 @@ class Writer {
           const size_t bytes = keys.value().reserved_bytes;
           output = addFloatAccessor(SharedBytes::reserved(bytes), bytes / (shorts ? 2 : 4), components, type, shorts);
           later_pieces_[track_index] = binary_.lastPiece();
+        } else if (shorts && keys.value().filter_bits > 0) {
+          output = addFilteredQuatAccessor(keys.value().values, keys.value().filter_bits);
         } else if (shorts) {
           auto values = std::make_shared<const std::vector<int16_t>>(std::move(keys.value().shorts));
           const auto* bytes = reinterpret_cast<const unsigned char*>(values->data());
@@ -534,11 +566,18 @@ class Writer {
     }
   }
 
-  // A meshopt extension the output has no compressed view of any more (its animation data was
-  // the compressed part) leaves extensionsUsed and extensionsRequired.
+  // A meshopt extension is declared used and required exactly while a view is compressed with
+  // it: one the output has no compressed view of any more (its animation data was the
+  // compressed part) leaves extensionsUsed and extensionsRequired.
   void declareMeshoptAsUsed() {
     for (const char* name : {"EXT_meshopt_compression", "KHR_meshopt_compression"}) {
-      if (fallback_bytes_.count(name)) continue;
+      if (fallback_bytes_.count(name)) {
+        for (const char* list : {"extensionsUsed", "extensionsRequired"}) {
+          if (!document_.contains(list) || !document_[list].is_array()) document_[list] = json::array();
+          if (std::find(document_[list].begin(), document_[list].end(), json(name)) == document_[list].end()) document_[list].push_back(name);
+        }
+        continue;
+      }
       for (const char* list : {"extensionsUsed", "extensionsRequired"}) {
         if (!document_.contains(list) || !document_[list].is_array()) continue;
         json kept = json::array();

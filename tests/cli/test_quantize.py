@@ -1,8 +1,11 @@
-"""--quantize: rotations stored as normalised SHORT, and the tolerance and the report hold for
-what a player decodes from them. The referee is an independent numpy player (gltf_oracle:
-decode, normalise, slerp) run at 240 Hz plus every key against the input's own playback."""
+"""--quantize and --compress: rotations stored as normalised SHORT (through meshoptimizer's
+QUATERNION filter and codec with --compress), and the tolerance and the report hold for what a
+player decodes from them. The referees are meshoptimizer's own JavaScript decoder and an
+independent numpy player (gltf_oracle: decode, normalise, slerp) run at 240 Hz plus every key
+against the input's own playback."""
 import json
 import os
+import subprocess
 
 import numpy as np
 import pytest
@@ -41,20 +44,38 @@ def played_errors(output, source):
     return errors
 
 
+DECODER = os.path.join(SOURCE_DIR, "tests", "validator", "meshopt_decode.js")
+
+
+def decoded(path, tmp_path):
+    """The output as meshoptimizer's JavaScript decoder reads it, uncompressed."""
+    out = tmp_path / "decoded.gltf"
+    result = subprocess.run(["node", DECODER, str(path), str(out)], capture_output=True, timeout=300)
+    assert result.returncode == 0, result.stderr.decode()
+    return out
+
+
+@pytest.mark.parametrize("storage", ["--quantize", "--compress"])
 @pytest.mark.parametrize("name", ["Fox", "CesiumMan", "CMU 01_01"])
 @pytest.mark.parametrize("options", [["--fps", "30", "--tolerance", "0.1"], ["--fps", "60", "--tolerance", "0.02"], ["--fps", "24"]],
                          ids=" ".join)
-def test_quantized_rotations_play_within_the_tolerance_and_the_report(tmp_path, name, options):
+def test_stored_rotations_play_within_the_tolerance_and_the_report(tmp_path, name, options, storage):
     source = glb_of(tmp_path, name)
     out, report = tmp_path / "out.glb", tmp_path / "report.json"
-    code, _, err = run("resample", source, "-o", out, "--quantize", "--report", report, *options)
+    code, _, err = run("resample", source, "-o", out, storage, "--report", report, *options)
     assert code == 0, err
+    assert validate(out)[str(out)]["errors"] == 0
+    if storage == "--compress":
+        doc = Asset(str(out)).doc
+        assert "EXT_meshopt_compression" in doc["extensionsRequired"]
+        assert all("EXT_meshopt_compression" in doc["bufferViews"][doc["accessors"][s["output"]]["bufferView"]].get("extensions", {})
+                   for a in doc["animations"] for s in a["samplers"])
+        out = decoded(out, tmp_path)
     written = Asset(str(out))
     rotation_outputs = {s["output"] for a in written.doc["animations"] for ch in a["channels"] if ch["target"]["path"] == "rotation"
                         for s in [a["samplers"][ch["sampler"]]]}
     assert rotation_outputs and all(written.doc["accessors"][i]["componentType"] == 5122 and written.doc["accessors"][i]["normalized"]
                                     for i in rotation_outputs)
-    assert validate(out)[str(out)]["errors"] == 0
     channels = json.load(open(report))
     channels = channels["channels"] if isinstance(channels, dict) else channels
     worst_report = max(c["max_error_deg"] for c in channels if c.get("path") == "rotation")
@@ -79,12 +100,37 @@ def test_without_a_tolerance_the_report_includes_the_rounding(tmp_path):
     assert 0 < max(c["max_error_deg"] for c in first) <= np.degrees(4 / 32767)
 
 
-def test_quantize_is_refused_for_json_output(tmp_path):
-    code, _, err = run("resample", SOURCES["Fox"], "-o", tmp_path / "out.json", "--fps", "30", "--quantize")
-    assert code == 1 and "--quantize is for glTF output" in err
-    code, _, err = run("convert", SOURCES["Fox"], "-o", tmp_path / "out.json", "--quantize")
-    assert code == 1 and "--quantize is for glTF output" in err
+@pytest.mark.parametrize("flag", ["--quantize", "--compress"])
+def test_storage_flags_are_refused_for_json_output(tmp_path, flag):
+    code, _, err = run("resample", SOURCES["Fox"], "-o", tmp_path / "out.json", "--fps", "30", flag)
+    assert code == 1 and f"{flag} is for glTF output" in err
+    code, _, err = run("convert", SOURCES["Fox"], "-o", tmp_path / "out.json", flag)
+    assert code == 1 and f"{flag} is for glTF output" in err
     assert os.listdir(tmp_path) == []
+
+
+@pytest.mark.parametrize("name", ["Fox", "CesiumMan"])
+def test_compressed_animation_is_smaller_and_converts_losslessly_beyond_the_rounding(tmp_path, name):
+    source = SOURCES[name]
+    sizes = {}
+    for flag in ("--quantize", "--compress"):
+        out = tmp_path / f"out{flag}.glb"
+        code, _, err = run("resample", source, "-o", out, "--fps", "30", "--tolerance", "0.1", flag)
+        assert code == 0, err
+        doc = Asset(str(out)).doc
+        views = {doc["accessors"][s[k]]["bufferView"] for a in doc["animations"] for s in a["samplers"] for k in ("input", "output")}
+        sizes[flag] = sum(doc["bufferViews"][v].get("extensions", {}).get("EXT_meshopt_compression", doc["bufferViews"][v])["byteLength"] for v in views)
+    # Fox's 107 short channels gain little (each stream has its own header); CesiumMan's long ones
+    # less than half.
+    assert sizes["--compress"] < (0.6 if name == "CesiumMan" else 1.0) * sizes["--quantize"], sizes
+    # convert --compress: the vertex codec alone, lossless over --quantize's integers.
+    code, _, err = run("convert", source, "-o", tmp_path / "q.glb", "--quantize")
+    assert code == 0, err
+    code, _, err = run("convert", source, "-o", tmp_path / "c.glb", "--compress")
+    assert code == 0, err
+    code, out, err = run("diff", decoded(tmp_path / "c.glb", tmp_path), tmp_path / "q.glb")
+    assert code == 0, err
+    assert all(float(row.split()[-4 if row.split()[-3] == "deg" else -3]) == 0 for row in out.decode().splitlines()[1:] if row.strip())
 
 
 def test_a_big_quantized_output_is_the_same_written_ahead_or_to_a_stream(tmp_path):

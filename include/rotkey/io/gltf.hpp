@@ -14,6 +14,7 @@
 #include "rotkey/interpolate.hpp"
 #include "rotkey/io/file.hpp"
 #include "rotkey/io/shared_bytes.hpp"
+#include "rotkey/resample.hpp"
 #include "rotkey/status.hpp"
 #include "rotkey/track.hpp"
 
@@ -66,6 +67,10 @@ struct GltfWriteOptions {
   // Rotations (but CUBICSPLINE's) as normalised SHORT: keys are written as storedAsSnorm16
   // rounds them, and keys that are its output keep their integers.
   bool quantize_rotations = false;
+  // Animation data (times and values) in EXT_meshopt_compression's ATTRIBUTES mode, without a
+  // filter: lossless, the extension declared required. The output is then laid out after the
+  // channels, as its sizes are known only then.
+  bool compress = false;
 };
 
 // The files of the output asset: with `base`, a copy of that asset whose animations are
@@ -76,6 +81,11 @@ struct GltfWriteOptions {
 // until it is written; GltfStreamWriter (gltf_stream_writer.hpp) writes it channel by channel.
 Result<std::vector<OutputFile>> writeGltf(const Clip& clip, const GltfAsset* base,
                                           const GltfWriteOptions& options, Warnings* warnings);
+
+// How the writer stores rotations under `options` (quantize_rotations: normalised SHORT, at
+// precision 16; compress: meshoptimizer's QUATERNION filter at 8 to 16 bits, the precision a
+// resampled track reports going to GltfStreamWriter::put); none for float32.
+std::optional<RotationStorage> rotationStorage(const GltfWriteOptions& options);
 
 // Times several tracks have (an animation's resampling grid), encoded once: `seconds` and
 // their float32 values. The writers share one accessor for them.

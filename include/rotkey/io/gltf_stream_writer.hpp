@@ -39,8 +39,8 @@ class GltfStreamWriter {
   // path, interpolation, width). `planned_times[n]` are the times track n is expected to keep
   // (its grid, one key each): the layout planned from them lets a GLB's JSON, written last,
   // have a reserve in front of the binary, and an output of at least kMinBinaryBytes that goes
-  // to a file be written ahead. Standard output gets the same reserve: a file and a stream get
-  // the same bytes.
+  // to a file be written ahead (not a compressed one, whose sizes are known only at the end).
+  // Standard output gets the same reserve: a file and a stream get the same bytes.
   GltfStreamWriter(std::shared_ptr<GltfAsset> base, const GltfWriteOptions& options, const Clip& shapes,
                    const std::vector<std::shared_ptr<const std::vector<float>>>& planned_times);
   ~GltfStreamWriter();
@@ -52,8 +52,10 @@ class GltfStreamWriter {
   // Track n's keys, encoded and taken (the track itself is not kept): written into the output
   // once every track before it in order() is, by the thread that gives the last of those.
   // `shared`: the grid's times, encoded once, for a track that has them. Thread-safe for
-  // different n. Errors: as encodeGltfKeys' (a value past float32, times float32 merges).
-  Status put(size_t n, const Track& track, const SharedGltfTimes* shared);
+  // different n. `precision`: the rotations' storage precision as resampling chose it
+  // (ResampleReport::storage_precision, under rotationStorage(options)), or 0. Errors: a value
+  // past float32, times float32 merges.
+  Status put(size_t n, const Track& track, const SharedGltfTimes* shared, int precision = 0);
   // After every put: writes the output of `tracks` (those given to put, their keys may be
   // empty) and `more` with it, as writeOutputs does: on any error, no file is created or
   // changed. Warnings about the output go to `warnings`. Errors: kInvalidInput as writeGltf's,
