@@ -962,7 +962,9 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     double offset = 0;      // the largest of the stored keys from their own
     for (size_t k = 0; k < result.rotations.size(); ++k) {
       const Quat unit = quatNormalize(result.rotations[k]);
-      played.rotations[k] = quatNormalize(options.storage->decoded(unit, storage.precision));
+      // A storage may negate a key (meshopt's QUATERNION filter keeps its largest component
+      // positive); glTF players take the short way between neighbours, which is this sign's.
+      played.rotations[k] = matchSign(unit, quatNormalize(options.storage->decoded(unit, storage.precision)));
       offset = std::max(offset, angularDistance(played.rotations[k], unit));
     }
     errors = measureStoredPlayback(played, dense, checks, offset);

@@ -150,3 +150,20 @@ def test_a_big_quantized_output_is_the_same_written_ahead_or_to_a_stream(tmp_pat
     assert streamed == (tmp_path / "file.glb").read_bytes()
     report = validate(tmp_path / "file.glb")[str(tmp_path / "file.glb")]
     assert_no_new_errors(report)
+
+
+def test_a_turn_past_half_a_revolution_plays_as_reported_through_the_quaternion_filter(tmp_path):
+    # About z from 100 to 600 degrees: w and z take turns being the largest component, and
+    # meshopt's QUATERNION filter negates the keys where that one is negative.
+    t = np.arange(200) / 30.0
+    angle = np.radians(100 + 500 * t / t[-1])
+    q = np.stack([np.zeros_like(angle), np.zeros_like(angle), np.sin(angle / 2), np.cos(angle / 2)], axis=1)
+    clip = tmp_path / "spin.json"
+    clip.write_text(json.dumps({"version": 1, "tracks": [{"target": "A", "rotation": "quaternion", "times": t.tolist(), "values": q.tolist()}]}))
+    reference, out, report = tmp_path / "reference.glb", tmp_path / "out.glb", tmp_path / "report.json"
+    assert run("convert", clip, "-o", reference)[0] == 0
+    code, _, err = run("resample", clip, "-o", out, "--fps", "30", "--method", "slerp", "--tolerance", "0.05", "--compress", "--report", report)
+    assert code == 0, err
+    reported = json.load(open(report))["channels"][0]["max_error_deg"]
+    played = np.degrees(max(e for _, e in played_errors(decoded(out, tmp_path), reference)))
+    assert played <= reported + 1e-6 and reported <= 0.05
