@@ -1,6 +1,7 @@
 #include "resample.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <map>
 #include <thread>
@@ -324,6 +325,11 @@ int runResample(const ResampleArguments& args, const CommonOptions& common) {
   Result<io::GltfStreamWriter::Written> written = writer->finish(output, report, &warnings);
   for (const std::string& warning : warnings) reportWarning(common, args.output, warning);
   if (!written.ok()) return reportError(written.status().code == Code::kOutputFailed ? "" : input_name, written.status());
+  if (args.compress) {
+    const auto [from, to] = writer->compressed();
+    reportVerbose(common, args.output + ": animation data compressed from " + std::to_string(from) + " to " + std::to_string(to) + " bytes (" +
+                              formatNumberShort(std::round(from > 0 ? 1000.0 * static_cast<double>(to) / static_cast<double>(from) : 1000.0) / 10) + "%)");
+  }
   if (written.value() == io::GltfStreamWriter::Written::kWhileTheChannelsCame) {
     reportVerbose(common, args.output + ": written while the channels were resampled");
   } else if (written.value() == io::GltfStreamWriter::Written::kAfterItsJsonOutgrewItsReserve) {

@@ -58,6 +58,8 @@ struct GltfLayout {
   std::string binary_path;             // the GLB, or the .bin beside a .gltf; empty when embedded
   // Per track, when its values are later (GltfKeys::reserved_bytes): the piece left for them.
   std::vector<std::optional<size_t>> later_pieces;
+  // With compress: the animation data's bytes as a player decodes them, and as stored.
+  std::pair<uint64_t, uint64_t> compressed;
 };
 
 // Lays out `clip` as writeGltf's comment says. `keys[n]`, if given, are clip.tracks[n]'s,

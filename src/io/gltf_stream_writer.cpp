@@ -309,6 +309,7 @@ Result<GltfStreamWriter::Written> GltfStreamWriter::finish(const Clip& tracks, c
   const GltfAsset* base = base_.get();
   Result<GltfLayout> layout = layOutGltf(tracks, std::move(keys_), base, std::move(base_), options_, warnings);
   if (!layout.ok()) return layout.status();
+  compressed_ = layout.value().compressed;
   std::vector<OutputFile> files = gltfFiles(std::move(layout).value(), options_, glb_json_bytes_);
   files.insert(files.end(), more.begin(), more.end());
   if (Status written = writeOutputs(files); !written.ok()) return written;

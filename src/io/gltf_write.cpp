@@ -330,6 +330,8 @@ class Writer {
     view["extensions"][name] = {{"buffer", 0}, {"byteOffset", stored["byteOffset"]}, {"byteLength", stored["byteLength"]},
                                 {"byteStride", stride}, {"mode", "ATTRIBUTES"}, {"count", count}};
     fallback += (piece.size() + 3) & ~size_t(3);
+    compression_.first += piece.size();
+    compression_.second += stored["byteLength"].get<uint64_t>();
     return view;
   }
   // Rotations (x, y, z, w float32, unit) through meshoptimizer's QUATERNION filter at `bits`:
@@ -343,12 +345,15 @@ class Writer {
     view["extensions"][name] = {{"buffer", 0}, {"byteOffset", stored["byteOffset"]}, {"byteLength", stored["byteLength"]},
                                 {"byteStride", stride}, {"mode", "ATTRIBUTES"}, {"filter", "QUATERNION"}, {"count", count}};
     fallback += count * stride;
+    compression_.first += count * stride;
+    compression_.second += stored["byteLength"].get<uint64_t>();
     json accessor = {{"bufferView", views_.size()}, {"componentType", kShort}, {"normalized", true}, {"count", count}, {"type", "VEC4"}};
     views_.push_back(view);
     accessors_.push_back(accessor);
     return accessors_.size() - 1;
   }
   std::map<std::string, size_t> fallback_bytes_;  // by extension name: each a fallback buffer
+  std::pair<uint64_t, uint64_t> compression_;     // animation bytes compressed: from, to
 
   // External images: embedded into a .glb, as data: URIs into an --embed .gltf, or given a
   // path relative to the output's folder. One outside the input's folder is read only if the
@@ -603,6 +608,7 @@ class Writer {
       out.binary = binary_.takePieces();
     }
     out.later_pieces = std::move(later_pieces_);
+    out.compressed = compression_;
     return out;
   }
 };

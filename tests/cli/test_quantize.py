@@ -115,11 +115,17 @@ def test_compressed_animation_is_smaller_and_converts_losslessly_beyond_the_roun
     sizes = {}
     for flag in ("--quantize", "--compress"):
         out = tmp_path / f"out{flag}.glb"
-        code, _, err = run("resample", source, "-o", out, "--fps", "30", "--tolerance", "0.1", flag)
+        code, _, err = run("-v", "resample", source, "-o", out, "--fps", "30", "--tolerance", "0.1", flag)
         assert code == 0, err
+        said = [line for line in err.splitlines() if "animation data compressed from" in line]
         doc = Asset(str(out)).doc
         views = {doc["accessors"][s[k]]["bufferView"] for a in doc["animations"] for s in a["samplers"] for k in ("input", "output")}
         sizes[flag] = sum(doc["bufferViews"][v].get("extensions", {}).get("EXT_meshopt_compression", doc["bufferViews"][v])["byteLength"] for v in views)
+        # -v says what was saved: the stored bytes are the compressed views'.
+        if flag == "--compress":
+            assert len(said) == 1 and f" to {sizes[flag]} bytes (" in said[0], said
+        else:
+            assert said == []
     # Fox's 107 short channels gain little (each stream has its own header); CesiumMan's long ones
     # less than half.
     assert sizes["--compress"] < (0.6 if name == "CesiumMan" else 1.0) * sizes["--quantize"], sizes

@@ -61,6 +61,9 @@ class GltfStreamWriter {
   // changed. Warnings about the output go to `warnings`. Errors: kInvalidInput as writeGltf's,
   // kOutputFailed for a write that failed.
   Result<Written> finish(const Clip& tracks, const std::vector<OutputFile>& more, Warnings* warnings);
+  // After finish(), with GltfWriteOptions::compress: the animation data's bytes as decoded and
+  // as stored.
+  std::pair<uint64_t, uint64_t> compressed() const { return compressed_; }
 
  private:
   class Ahead;  // the output as it is written into its file
@@ -71,6 +74,7 @@ class GltfStreamWriter {
   std::vector<size_t> order_;
   std::unique_ptr<Ahead> ahead_;
   std::vector<GltfKeys> keys_;  // without ahead_: each track's, as given
+  std::pair<uint64_t, uint64_t> compressed_;
 };
 
 }  // namespace rotkey::io
