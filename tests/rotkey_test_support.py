@@ -48,3 +48,23 @@ def assert_no_new_errors(output_report, input_report=None):
     allowed = (input_report or {}).get("error_codes", {})
     for code, count in output_report["error_codes"].items():
         assert count <= allowed.get(code, 0), (code, output_report["messages"])
+
+
+MESHOPT_DECODER = os.path.join(SOURCE_DIR, "tests", "validator", "meshopt_decode.js")
+
+
+def meshopt_decoded(source, output):
+    """`source` with every compressed view decoded by meshoptimizer's JavaScript decoder (npm
+    meshoptimizer, tests/validator/meshopt_decode.js), written uncompressed to `output`."""
+    result = subprocess.run(["node", MESHOPT_DECODER, str(source), str(output)], capture_output=True, timeout=300)
+    assert result.returncode == 0, result.stderr.decode()
+    return output
+
+
+def largest_differences(a, b):
+    """rotkey diff's max column of every channel, as numbers."""
+    code, out, err = run("diff", a, b)
+    assert code == 0, err
+    rows = [line.split() for line in out.decode().splitlines()[1:] if line.strip()]
+    assert rows
+    return [float(row[-4] if row[-3] == "deg" else row[-3]) for row in rows]

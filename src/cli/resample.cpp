@@ -123,6 +123,11 @@ Status resampleChannels(const ChannelWork& work, size_t threads, std::vector<Tra
   return Status::success();
 }
 
+// How the glTF output of `args` is written.
+io::GltfWriteOptions gltfOutputOf(const ResampleArguments& args, io::Format format) {
+  return gltfWriteOptions({args.output, format, nullptr, {}, args.embed, args.quantize, args.compress});
+}
+
 // The command line, checked before anything is read.
 struct ResampleRequest {
   ResampleOptions options;
@@ -153,7 +158,7 @@ Result<ResampleRequest> parseRequest(const ResampleArguments& args) {
   if ((args.quantize || args.compress) && !request.options.float32_times) {
     return usage(std::string(args.compress ? "--compress" : "--quantize") + " is for glTF output; JSON keeps every number");
   }
-  request.options.storage = io::rotationStorage({args.output, request.output_format == io::Format::kGlb, args.embed, args.quantize || args.compress, args.compress});
+  request.options.storage = io::rotationStorage(gltfOutputOf(args, request.output_format));
   Result<RotationChoice> choice = parseRotationOptions(args.rotation, args.order, args.frame, args.unit);
   if (!choice.ok()) return choice.status();
   request.rotation = std::move(choice).value();
@@ -184,7 +189,7 @@ Result<std::map<std::string, io::SharedGltfTimes>> float32Grids(std::map<std::st
 // grid time, so that a big output is written while the channels are done.
 std::unique_ptr<io::GltfStreamWriter> gltfWriter(const ResampleArguments& args, const ResampleRequest& request, LoadedInput& input,
                                                  const std::map<std::string, io::SharedGltfTimes>& shared_times) {
-  const io::GltfWriteOptions options{args.output, request.output_format == io::Format::kGlb, args.embed, args.quantize || args.compress, args.compress};
+  const io::GltfWriteOptions options = gltfOutputOf(args, request.output_format);
   const std::vector<Track>& tracks = input.clip.tracks;
   // --method source is written after the channels, as when writing ahead was first measured.
   if (request.options.method == Interpolation::kLinear) return std::make_unique<io::GltfStreamWriter>(std::move(input.asset), options, tracks.size());

@@ -9,8 +9,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-constexpr const char* kExtensions[] = {"EXT_meshopt_compression", "KHR_meshopt_compression"};
-
 uint64_t sizeOf(const json& object, const char* key) {
   auto it = object.find(key);
   return it != object.end() && it->is_number_unsigned() ? it->get<uint64_t>() : 0;
@@ -18,7 +16,7 @@ uint64_t sizeOf(const json& object, const char* key) {
 
 bool isFallback(const json& buffer) {
   if (!buffer.is_object() || !buffer.contains("extensions") || !buffer["extensions"].is_object()) return false;
-  for (const char* name : kExtensions) {
+  for (const char* name : kMeshoptExtensions) {
     auto it = buffer["extensions"].find(name);
     if (it != buffer["extensions"].end() && it->is_object() && it->value("fallback", false) == true) return true;
   }
@@ -60,7 +58,7 @@ Status decodeView(const json& ext, const unsigned char* source, size_t source_si
 
 const char* meshoptExtensionOf(const json& view) {
   if (!view.is_object() || !view.contains("extensions") || !view["extensions"].is_object()) return nullptr;
-  for (const char* name : kExtensions) {
+  for (const char* name : kMeshoptExtensions) {
     if (view["extensions"].contains(name)) return name;
   }
   return nullptr;

@@ -15,6 +15,9 @@
 
 namespace rotkey::io {
 
+// The names of the extension, as EXT_ and as its successor KHR_.
+constexpr const char* kMeshoptExtensions[] = {"EXT_meshopt_compression", "KHR_meshopt_compression"};
+
 // The meshopt extension of a bufferView ("EXT_meshopt_compression" or "KHR_meshopt_compression"),
 // or nullptr.
 const char* meshoptExtensionOf(const nlohmann::ordered_json& view);

@@ -505,33 +505,24 @@ Result<std::string> loadBuffers(const SharedBytes& bytes, std::string_view json_
   const auto is_fallback = [&](size_t n) { return std::find(fallbacks.begin(), fallbacks.end(), n) != fallbacks.end(); };
   bool loaded = false;
   Bytes served;
-  if (!fallbacks.empty() && (bin_in_place || !options.binary)) {
+  if (bin_in_place || (!fallbacks.empty() && !options.binary)) {
     json patched = asset.document;
     for (size_t f : fallbacks) {
       patched["buffers"][f]["uri"] = "data:application/octet-stream;base64,AA==";
       patched["buffers"][f]["byteLength"] = 1;
     }
     if (bin_in_place) {
+      bool images_in_views = false;
+      if (auto images = asset.document.find("images"); images != asset.document.end() && images->is_array()) {
+        for (const json& image : *images) images_in_views |= image.is_object() && image.contains("bufferView");
+      }
       const unsigned char* chunk = bytes.data() + bin.offset;
-      served = Bytes(chunk, chunk + bin_length);  // images in views need it whole, and the fallbacks' sources may be there
+      served = images_in_views ? Bytes(chunk, chunk + bin_length) : Bytes(1, 0);
       patched["buffers"][0]["uri"] = kGlbBinName;
       patched["buffers"][0]["byteLength"] = served.size();
       access.glb_bin = &served;
     }
     const std::string patched_text = patched.dump();
-    loaded = loader.LoadASCIIFromString(&model, &err, &warn, patched_text.data(), static_cast<unsigned int>(patched_text.size()), asset.folder);
-  } else if (bin_in_place) {
-    bool images_in_views = false;
-    if (auto images = asset.document.find("images"); images != asset.document.end() && images->is_array()) {
-      for (const json& image : *images) images_in_views |= image.is_object() && image.contains("bufferView");
-    }
-    const unsigned char* chunk = bytes.data() + bin.offset;
-    served = images_in_views ? Bytes(chunk, chunk + bin_length) : Bytes(1, 0);
-    json patched = asset.document;
-    patched["buffers"][0]["uri"] = kGlbBinName;
-    patched["buffers"][0]["byteLength"] = served.size();
-    const std::string patched_text = patched.dump();
-    access.glb_bin = &served;
     loaded = loader.LoadASCIIFromString(&model, &err, &warn, patched_text.data(), static_cast<unsigned int>(patched_text.size()), asset.folder);
   } else if (options.binary) {
     loaded = loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), asset.folder);

@@ -13,8 +13,6 @@
 namespace rotkey::io {
 namespace {
 
-constexpr size_t kGlbHeadBytes = 12 + 8 + 8;  // the header, and the JSON's and BIN's chunk headers
-
 // The output laid out before the work, from the tracks as they would be with one key a grid time.
 struct Plan {
   std::vector<size_t> order;  // the tracks as the layout puts their keys
@@ -80,7 +78,7 @@ class GltfStreamWriter::Ahead {
     if (!file.ok()) return nullptr;
     std::unique_ptr<Ahead> ahead(new Ahead());
     ahead->file_ = std::move(file).value();
-    ahead->base_ = plan.glb_json_bytes > 0 ? kGlbHeadBytes + plan.glb_json_bytes : 0;
+    ahead->base_ = plan.files.front().bytes.size();  // a GLB's head with the reserve; a .bin has none
     ahead->end_ = plan.first_offset;
     ahead->keys_.resize(plan.order.size());
     ahead->given_.assign(plan.order.size(), 0);

@@ -313,44 +313,42 @@ class Writer {
     compression["byteOffset"] = stored["byteOffset"];
     json copied = view;
     copied["extensions"][name] = compression;
-    size_t& fallback = fallback_bytes_[name];
     copied["buffer"] = std::string(name);  // the fallback buffer's index, once finishBuffers knows it
-    copied["byteOffset"] = fallback;
-    fallback += (view.value("byteLength", size_t(0)) + 3) & ~size_t(3);
+    copied["byteOffset"] = fallbackOffset(name, view.value("byteLength", size_t(0)));
     return copied;
   }
   // `piece` (count elements of `stride` bytes) compressed into the binary, its view in the
   // fallback buffer.
   json addCompressedView(const SharedBytes& piece, size_t count, size_t stride) {
     assert(!piece.isReserved() && "a compressed output is laid out after the channels");
-    const char* name = "EXT_meshopt_compression";
-    const json stored = binary_.addView(SharedBytes(encodeMeshoptAttributes(piece.data(), count, stride)));
-    size_t& fallback = fallback_bytes_[name];
-    json view = {{"buffer", name}, {"byteOffset", fallback}, {"byteLength", piece.size()}};
-    view["extensions"][name] = {{"buffer", 0}, {"byteOffset", stored["byteOffset"]}, {"byteLength", stored["byteLength"]},
-                                {"byteStride", stride}, {"mode", "ATTRIBUTES"}, {"count", count}};
-    fallback += (piece.size() + 3) & ~size_t(3);
-    compression_.first += piece.size();
-    compression_.second += stored["byteLength"].get<uint64_t>();
-    return view;
+    return compressedView(piece.size(), encodeMeshoptAttributes(piece.data(), count, stride), {{"byteStride", stride}, {"mode", "ATTRIBUTES"}, {"count", count}});
   }
   // Rotations (x, y, z, w float32, unit) through meshoptimizer's QUATERNION filter at `bits`:
   // a SHORT normalized accessor whose view holds what the filter decodes to.
   size_t addFilteredQuatAccessor(const std::vector<float>& xyzw, int bits) {
-    const char* name = "EXT_meshopt_compression";
     const size_t count = xyzw.size() / 4, stride = 4 * sizeof(int16_t);
-    const json stored = binary_.addView(SharedBytes(encodeMeshoptQuaternions(xyzw.data(), count, bits)));
-    size_t& fallback = fallback_bytes_[name];
-    json view = {{"buffer", name}, {"byteOffset", fallback}, {"byteLength", count * stride}};
-    view["extensions"][name] = {{"buffer", 0}, {"byteOffset", stored["byteOffset"]}, {"byteLength", stored["byteLength"]},
-                                {"byteStride", stride}, {"mode", "ATTRIBUTES"}, {"filter", "QUATERNION"}, {"count", count}};
-    fallback += count * stride;
-    compression_.first += count * stride;
+    json view = compressedView(count * stride, encodeMeshoptQuaternions(xyzw.data(), count, bits),
+                               {{"byteStride", stride}, {"mode", "ATTRIBUTES"}, {"filter", "QUATERNION"}, {"count", count}});
+    return addAccessor(std::move(view), count, "VEC4", true);
+  }
+  // A view of `length` bytes as decoded, in the fallback buffer, whose `encoded` bytes go into
+  // the binary; `compression` has the extension's other members (byteStride, mode, ...).
+  json compressedView(size_t length, std::vector<unsigned char> encoded, const json& compression) {
+    const char* name = "EXT_meshopt_compression";
+    const json stored = binary_.addView(SharedBytes(std::move(encoded)));
+    json view = {{"buffer", name}, {"byteOffset", fallbackOffset(name, length)}, {"byteLength", length}};
+    json& extension = view["extensions"][name] = {{"buffer", 0}, {"byteOffset", stored["byteOffset"]}, {"byteLength", stored["byteLength"]}};
+    for (const auto& item : compression.items()) extension[item.key()] = item.value();
+    compression_.first += length;
     compression_.second += stored["byteLength"].get<uint64_t>();
-    json accessor = {{"bufferView", views_.size()}, {"componentType", kShort}, {"normalized", true}, {"count", count}, {"type", "VEC4"}};
-    views_.push_back(view);
-    accessors_.push_back(accessor);
-    return accessors_.size() - 1;
+    return view;
+  }
+  // Where a view of `length` bytes goes in the fallback buffer of extension `name`.
+  size_t fallbackOffset(const char* name, size_t length) {
+    size_t& fallback = fallback_bytes_[name];
+    const size_t offset = fallback;
+    fallback += (length + 3) & ~size_t(3);
+    return offset;
   }
   std::map<std::string, size_t> fallback_bytes_;  // by extension name: each a fallback buffer
   std::pair<uint64_t, uint64_t> compression_;     // animation bytes compressed: from, to
@@ -403,13 +401,18 @@ class Writer {
   // An accessor over `numbers` float32 numbers (or with `shorts`, normalised SHORT) that are
   // `piece`, appended to the binary.
   size_t addFloatAccessor(SharedBytes piece, size_t numbers, int components, const char* type, bool shorts = false) {
+    const size_t stride = static_cast<size_t>(components) * (shorts ? sizeof(int16_t) : sizeof(float));
+    json view = options_.compress ? addCompressedView(piece, numbers / components, stride) : binary_.addView(std::move(piece));
+    return addAccessor(std::move(view), numbers / components, type, shorts);
+  }
+  // An accessor of `count` elements, float32 (or normalised SHORT), over the new `view`.
+  size_t addAccessor(json view, size_t count, const char* type, bool shorts) {
     json accessor = json::object();
     accessor["bufferView"] = views_.size();
-    const size_t stride = static_cast<size_t>(components) * (shorts ? sizeof(int16_t) : sizeof(float));
-    views_.push_back(options_.compress ? addCompressedView(piece, numbers / components, stride) : binary_.addView(std::move(piece)));
+    views_.push_back(std::move(view));
     accessor["componentType"] = shorts ? kShort : kFloat;
     if (shorts) accessor["normalized"] = true;
-    accessor["count"] = numbers / components;
+    accessor["count"] = count;
     accessor["type"] = type;
     accessors_.push_back(accessor);
     return accessors_.size() - 1;
@@ -575,7 +578,7 @@ class Writer {
   // it: one the output has no compressed view of any more (its animation data was the
   // compressed part) leaves extensionsUsed and extensionsRequired.
   void declareMeshoptAsUsed() {
-    for (const char* name : {"EXT_meshopt_compression", "KHR_meshopt_compression"}) {
+    for (const char* name : kMeshoptExtensions) {
       if (fallback_bytes_.count(name)) {
         for (const char* list : {"extensionsUsed", "extensionsRequired"}) {
           if (!document_.contains(list) || !document_[list].is_array()) document_[list] = json::array();

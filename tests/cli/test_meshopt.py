@@ -10,14 +10,13 @@ import numpy as np
 import pytest
 
 from gltf_oracle import Asset
-from rotkey_test_support import ROTKEY, SOURCE_DIR, assert_no_new_errors, run, validate
+from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, largest_differences, meshopt_decoded, run, validate
 
 DATA = os.path.join(SOURCE_DIR, "tests", "data")
 ASSETS = {
     "Fox": os.path.join(DATA, "gltf", "bevy", "Fox.glb"),
     "CesiumMan": os.path.join(DATA, "gltf", "khronos-sample-assets-2024", "CesiumMan", "CesiumMan.glb"),
 }
-DECODER = os.path.join(SOURCE_DIR, "tests", "validator", "meshopt_decode.js")
 EXTENSION = "EXT_meshopt_compression"
 
 
@@ -26,22 +25,6 @@ def gltfpack(source, output, *flags):
     result = subprocess.run(["gltfpack", "-i", str(source), "-o", str(output), *flags], capture_output=True, timeout=300)
     assert result.returncode == 0, result.stderr.decode()
     return output
-
-
-def js_decoded(source, output):
-    """The asset with every compressed view decoded by meshoptimizer's JavaScript decoder."""
-    result = subprocess.run(["node", DECODER, str(source), str(output)], capture_output=True, timeout=300)
-    assert result.returncode == 0, result.stderr.decode()
-    return output
-
-
-def largest_differences(a, b):
-    """rotkey diff's max column of every channel, as numbers."""
-    code, out, err = run("diff", a, b)
-    assert code == 0, err
-    rows = [line.split() for line in out.decode().splitlines()[1:] if line.strip()]
-    assert rows
-    return [float(row[-4] if row[-3] == "deg" else row[-3]) for row in rows]
 
 
 def compressed_views(asset):
@@ -68,7 +51,7 @@ def test_what_rotkey_decodes_is_what_meshoptimizers_decoder_decodes(tmp_path, na
     assert compressed_views(Asset(str(packed)))
     code, out, err = run("inspect", packed)
     assert code == 0, err
-    assert all(d == 0 for d in largest_differences(packed, js_decoded(packed, tmp_path / "decoded.gltf")))
+    assert all(d == 0 for d in largest_differences(packed, meshopt_decoded(packed, tmp_path / "decoded.gltf")))
 
 
 @pytest.mark.parametrize("name", sorted(ASSETS))
@@ -94,8 +77,8 @@ def test_rewriting_keeps_the_mesh_data_compressed_and_as_it_decodes(tmp_path, na
         fallbacks = [b for b in written.doc["buffers"] if b.get("extensions", {}).get(EXTENSION, {}).get("fallback")]
         assert len(fallbacks) == 1 and "uri" not in fallbacks[0]
         # The meshes decode to what they decoded to before, accessor for accessor.
-        before = Asset(str(js_decoded(packed, tmp_path / "before.gltf")))
-        after = Asset(str(js_decoded(output, tmp_path / "after.gltf"))) if str(output).endswith(".glb") else None
+        before = Asset(str(meshopt_decoded(packed, tmp_path / "before.gltf")))
+        after = Asset(str(meshopt_decoded(output, tmp_path / "after.gltf"))) if str(output).endswith(".glb") else None
         if after is not None:
             for a, b in zip(mesh_accessors(before), mesh_accessors(after)):
                 np.testing.assert_array_equal(before.accessor(a), after.accessor(b))

@@ -5,13 +5,12 @@ independent numpy player (gltf_oracle: decode, normalise, slerp) run at 240 Hz p
 against the input's own playback."""
 import json
 import os
-import subprocess
 
 import numpy as np
 import pytest
 
 from gltf_oracle import Asset, rotation_angles, sample_many
-from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, run, validate
+from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, largest_differences, meshopt_decoded, run, validate
 
 DATA = os.path.join(SOURCE_DIR, "tests", "data")
 SOURCES = {
@@ -44,15 +43,9 @@ def played_errors(output, source):
     return errors
 
 
-DECODER = os.path.join(SOURCE_DIR, "tests", "validator", "meshopt_decode.js")
-
-
 def decoded(path, tmp_path):
     """The output as meshoptimizer's JavaScript decoder reads it, uncompressed."""
-    out = tmp_path / "decoded.gltf"
-    result = subprocess.run(["node", DECODER, str(path), str(out)], capture_output=True, timeout=300)
-    assert result.returncode == 0, result.stderr.decode()
-    return out
+    return meshopt_decoded(path, tmp_path / "decoded.gltf")
 
 
 @pytest.mark.parametrize("storage", ["--quantize", "--compress"])
@@ -134,9 +127,7 @@ def test_compressed_animation_is_smaller_and_converts_losslessly_beyond_the_roun
     assert code == 0, err
     code, _, err = run("convert", source, "-o", tmp_path / "c.glb", "--compress")
     assert code == 0, err
-    code, out, err = run("diff", decoded(tmp_path / "c.glb", tmp_path), tmp_path / "q.glb")
-    assert code == 0, err
-    assert all(float(row.split()[-4 if row.split()[-3] == "deg" else -3]) == 0 for row in out.decode().splitlines()[1:] if row.strip())
+    assert all(d == 0 for d in largest_differences(decoded(tmp_path / "c.glb", tmp_path), tmp_path / "q.glb"))
 
 
 def test_a_big_quantized_output_is_the_same_written_ahead_or_to_a_stream(tmp_path):
