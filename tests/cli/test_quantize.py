@@ -87,6 +87,7 @@ def test_without_a_tolerance_the_report_includes_the_rounding(tmp_path):
     report = tmp_path / "report.json"
     code, _, err = run("resample", source, "-o", tmp_path / "out.glb", "--quantize", "--times", times, "--report", report)
     assert code == 0, err
+    assert validate(tmp_path / "out.glb")[str(tmp_path / "out.glb")]["errors"] == 0
     channels = json.load(open(report))
     channels = channels["channels"] if isinstance(channels, dict) else channels
     first = [c for c in channels if c.get("path") == "rotation" and c["animation"] == channels[0]["animation"]]
@@ -127,6 +128,8 @@ def test_compressed_animation_is_smaller_and_converts_losslessly_beyond_the_roun
     assert code == 0, err
     code, _, err = run("convert", source, "-o", tmp_path / "c.glb", "--compress")
     assert code == 0, err
+    written = [tmp_path / "out--quantize.glb", tmp_path / "out--compress.glb", tmp_path / "q.glb", tmp_path / "c.glb"]
+    assert all(report["errors"] == 0 for report in validate(*written).values())
     assert all(d == 0 for d in largest_differences(decoded(tmp_path / "c.glb", tmp_path), tmp_path / "q.glb"))
 
 
@@ -161,6 +164,7 @@ def test_a_turn_past_half_a_revolution_plays_as_reported_through_the_quaternion_
     assert run("convert", clip, "-o", reference)[0] == 0
     code, _, err = run("resample", clip, "-o", out, "--fps", "30", "--method", "slerp", "--tolerance", "0.05", "--compress", "--report", report)
     assert code == 0, err
+    assert all(r["errors"] == 0 for r in validate(reference, out).values())
     reported = json.load(open(report))["channels"][0]["max_error_deg"]
     played = np.degrees(max(e for _, e in played_errors(decoded(out, tmp_path), reference)))
     assert played <= reported + 1e-6 and reported <= 0.05

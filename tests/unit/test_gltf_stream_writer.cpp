@@ -146,6 +146,7 @@ TEST_F(GltfStreamWriterTest, AJsonBeyondItsReserveIsWrittenAfterwardsWithTheValu
   EXPECT_EQ(written.value(), GltfStreamWriter::Written::kAfterItsJsonOutgrewItsReserve);
   EXPECT_EQ(contentOf(output_), writtenAtOnce(with_keys, {output_, true, false}));
   EXPECT_EQ(std::distance(fs::directory_iterator(folder_), fs::directory_iterator()), 1) << "a temporary is left behind";
+  EXPECT_NE(validatorReport(output_).find("\"errors\":0,"), std::string::npos) << validatorReport(output_);
 }
 
 TEST_F(GltfStreamWriterTest, WithoutAPlanTheOutputIsWriteGltfs) {
@@ -159,6 +160,7 @@ TEST_F(GltfStreamWriterTest, WithoutAPlanTheOutputIsWriteGltfs) {
   EXPECT_EQ(written.value(), GltfStreamWriter::Written::kAfterTheChannels);
   EXPECT_EQ(contentOf(output_), writtenAtOnce(with_keys, {output_, true, false}));
   EXPECT_EQ(contentOf(folder_ / "more.txt"), "more");
+  EXPECT_NE(validatorReport(output_).find("\"errors\":0,"), std::string::npos) << validatorReport(output_);
 }
 
 }  // namespace
