@@ -5,6 +5,8 @@ import subprocess
 
 import numpy as np
 
+from gltf_oracle import Asset, rotation_angles, sample_many
+
 ROTKEY = os.environ.get("ROTKEY", os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "build", "rotkey"))
 SOURCE_DIR = os.environ.get("ROTKEY_SOURCE_DIR", os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
@@ -68,3 +70,18 @@ def largest_differences(a, b):
     rows = [line.split() for line in out.decode().splitlines()[1:] if line.strip()]
     assert rows
     return [float(row[-4] if row[-3] == "deg" else row[-3]) for row in rows]
+
+
+def played_errors(output, source):
+    """Per output rotation channel: the largest angle (rad) between the output's playback and
+    the input's, at 240 Hz and at every key of either."""
+    inputs = {(c["animation"], c["node"]): c for c in Asset(str(source)).channels() if c["path"] == "rotation"}
+    errors = []
+    for c in Asset(str(output)).channels():
+        if c["path"] != "rotation":
+            continue
+        reference = inputs[(c["animation"], c["node"])]
+        t0, t1 = reference["times"][0], reference["times"][-1]
+        ts = np.unique(np.concatenate([np.linspace(t0, t1, int((t1 - t0) * 240) + 2), reference["times"], c["times"]]))
+        errors.append(((c["animation"], c["node"]), rotation_angles(sample_many(c, ts), sample_many(reference, ts)).max()))
+    return errors

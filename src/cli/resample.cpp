@@ -37,13 +37,34 @@ std::string animationKey(const Track& t) {
   return t.source_animation >= 0 ? "#" + std::to_string(t.source_animation) : "name:" + t.animation;
 }
 
-// The grid of each animation (by animationKey): explicit_times, or every 1/fps from the first
-// key of any of its channels through the last; names[key] says "the clip" or "animation X" for
-// messages. Errors: kUnmet for a grid of more than kMaxGridTimes times.
-Result<std::map<std::string, std::vector<double>>> animationGrids(const LoadedInput& input, double fps, const std::vector<double>& explicit_times,
+// A channel in messages: "\"Hips\" rotation", or "node 3 rotation" for an unnamed node.
+std::string channelName(const Track& track) {
+  return (track.target.empty() ? "node " + std::to_string(track.node) : "\"" + track.target + "\"") + " " + pathName(track.path);
+}
+
+// The grid track n is resampled on: its animation's, or in place (no --fps/--times) its own
+// key times.
+std::string gridKey(const Track& t, size_t n, bool in_place) {
+  return in_place ? "#track " + std::to_string(n) : animationKey(t);
+}
+
+// The grid of each animation (by gridKey): explicit_times, or every 1/fps from the first key of
+// any of its channels through the last; in place, each track's own times. names[key] says "the
+// clip", "animation X" or the channel, for messages. Errors: kUnmet for a grid of more than
+// kMaxGridTimes times.
+Result<std::map<std::string, std::vector<double>>> animationGrids(const LoadedInput& input, bool deferred, double fps,
+                                                                  const std::vector<double>& explicit_times, bool in_place,
                                                                   std::map<std::string, std::string>* names) {
+  std::map<std::string, std::vector<double>> grids;
+  if (in_place) {
+    for (size_t n = 0; n < input.clip.tracks.size(); ++n) {
+      const Track& t = input.clip.tracks[n];
+      names->emplace(gridKey(t, n, true), channelName(t));
+      grids[gridKey(t, n, true)] = t.times;
+    }
+    return grids;
+  }
   std::map<std::string, std::pair<double, double>> spans;
-  const bool deferred = input.format == io::Format::kGltf || input.format == io::Format::kGlb;
   for (size_t n = 0; n < input.clip.tracks.size(); ++n) {
     const Track& t = input.clip.tracks[n];
     names->emplace(animationKey(t), t.animation.empty() ? std::string("the clip") : "animation \"" + t.animation + "\"");
@@ -54,7 +75,6 @@ Result<std::map<std::string, std::vector<double>>> animationGrids(const LoadedIn
       it->second.second = std::max(it->second.second, span.second);
     }
   }
-  std::map<std::string, std::vector<double>> grids;
   for (const auto& [key, span] : spans) {
     const double size = explicit_times.empty() ? uniformGridSize(span.first, span.second, fps) : 0;
     if (size > kMaxGridTimes) {
@@ -67,15 +87,11 @@ Result<std::map<std::string, std::vector<double>>> animationGrids(const LoadedIn
   return grids;
 }
 
-// A channel in messages: "\"Hips\" rotation", or "node 3 rotation" for an unnamed node.
-std::string channelName(const Track& track) {
-  return (track.target.empty() ? "node " + std::to_string(track.node) : "\"" + track.target + "\"") + " " + pathName(track.path);
-}
-
 // What every channel's work shares (resampleChannels).
 struct ChannelWork {
   const io::GltfAsset* asset;  // where deferred keys are read from
   bool deferred;               // glTF input: keys are read in the workers
+  bool in_place;               // each track on its own times (gridKey)
   const std::map<std::string, std::vector<double>>& grids;
   const ResampleOptions& options;
   const std::map<std::string, io::SharedGltfTimes>& shared_times;  // glTF output: the grids in float32
@@ -103,9 +119,10 @@ Status resampleChannels(const ChannelWork& work, size_t threads, std::vector<Tra
         if (!read_errors[n].ok()) continue;
       }
       // Its rotations become the curve's keys; the rest of the track stays for what follows.
-      results[n] = resampleTrack(std::move(track), work.grids.at(animationKey(track)), work.options, std::move(continuous_signs));
+      const std::string grid = gridKey(track, n, work.in_place);
+      results[n] = resampleTrack(std::move(track), work.grids.at(grid), work.options, std::move(continuous_signs));
       if (work.writer != nullptr) {
-        encode_errors[n] = work.writer->put(n, results[n].track, &work.shared_times.at(animationKey(track)), results[n].report.storage_precision);
+        encode_errors[n] = work.writer->put(n, results[n].track, &work.shared_times.at(grid), results[n].report.storage_precision);
         results[n].track = emptyLike(results[n].track);  // its doubles are done with
       }
       track = emptyLike(track);  // the input's keys are done with: input and output are not both held
@@ -132,15 +149,19 @@ io::GltfWriteOptions gltfOutputOf(const ResampleArguments& args, io::Format form
 struct ResampleRequest {
   ResampleOptions options;
   std::vector<double> explicit_times;  // --times
+  bool in_place = false;               // neither --fps nor --times: each track keeps its own times
   io::Format output_format;
   RotationChoice rotation;
 };
 
 Result<ResampleRequest> parseRequest(const ResampleArguments& args) {
   const auto usage = [](const std::string& message) { return Status{Code::kUsage, "", message}; };
-  if (args.fps == 0 && args.times.empty()) return usage("resample needs --fps N or --times T0,T1,...");
-  if (args.report == "-" && args.output == "-") return usage("--report - and -o - cannot both use standard output");
   ResampleRequest request;
+  request.in_place = args.fps == 0 && args.times.empty();
+  if (request.in_place && args.tolerance_deg <= 0) {
+    return usage("resample needs --fps N, --times T0,T1,... or, to reduce keys in place, --tolerance DEG");
+  }
+  if (args.report == "-" && args.output == "-") return usage("--report - and -o - cannot both use standard output");
   Result<std::optional<Interpolation>> method = parseMethod(args.method);
   if (!method.ok()) return method.status();
   request.options.method = method.value();
@@ -195,9 +216,9 @@ std::unique_ptr<io::GltfStreamWriter> gltfWriter(const ResampleArguments& args, 
   if (request.options.method == Interpolation::kLinear) return std::make_unique<io::GltfStreamWriter>(std::move(input.asset), options, tracks.size());
   Clip shapes;
   std::vector<std::shared_ptr<const std::vector<float>>> times;
-  for (const Track& track : tracks) {
-    shapes.tracks.push_back(resampledTrackWithoutKeys(track, request.options.method));
-    times.push_back(shared_times.at(animationKey(track)).floats);
+  for (size_t n = 0; n < tracks.size(); ++n) {
+    shapes.tracks.push_back(resampledTrackWithoutKeys(tracks[n], request.options.method));
+    times.push_back(shared_times.at(gridKey(tracks[n], n, request.in_place)).floats);
   }
   return std::make_unique<io::GltfStreamWriter>(std::move(input.asset), options, shapes, times);
 }
@@ -220,13 +241,17 @@ Status checkTolerancesMet(const std::vector<Track>& tracks, const std::vector<Re
 void setupResample(CLI::App& app, ResampleArguments& options) {
   CLI::App* resample = app.add_subcommand(
       "resample",
-      "Resample every channel onto a grid of times, optionally reducing keys within a tolerance.\n"
-      "Example: rotkey resample mocap.glb -o clip.glb --fps 30 --method bezier --tolerance 0.1 --report -");
+      "Resample every channel onto a grid of times, optionally reducing keys within a tolerance; without\n"
+      "a grid, reduce each channel's own keys in place.\n"
+      "Example: rotkey resample mocap.glb -o clip.glb --fps 30 --method bezier --tolerance 0.1 --report -\n"
+      "Example: rotkey resample walk.glb -o small.glb --tolerance 0.05 --compress");
   resample->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh), or - for standard input")->required();
   resample->add_option("-o,--output", options.output, "Output file (.json, .gltf, .glb), or - for standard output")->required();
   resample->add_option("--from", options.from, "Input format when reading standard input: json, gltf, glb, bvh");
   resample->add_option("--to", options.to, "Output format when writing standard output: json, gltf, glb");
-  auto* fps = resample->add_option("--fps", options.fps, "Grid rate: t_k = t_first + k / fps, through the last key")->check(positiveNumber());
+  auto* fps = resample->add_option("--fps", options.fps,
+                                   "Grid rate: t_k = t_first + k / fps, through the last key (without --fps or --times: each channel's own key times)")
+                  ->check(positiveNumber());
   auto* times = resample->add_option("--times", options.times, "Explicit grid: T0,T1,... (seconds, increasing)");
   fps->excludes(times);
   resample->add_option("--method", options.method,
@@ -261,8 +286,9 @@ int runResample(const ResampleArguments& args, const CommonOptions& common) {
   Status spared = io::checkStandardOutputIsNotAnInput({args.input}, {args.output, args.report});
   if (!spared.ok()) return reportError("", spared);
   const std::string input_name = displayName(args.input);
-  // glTF keys are read channel by channel below, so that all of them are never decoded at once.
-  Result<LoadedInput> loaded = loadInput(args.input, {args.from, args.allow_outside_paths, args.scale, args.strict, true});
+  // glTF keys are read channel by channel below, so that all of them are never decoded at once;
+  // in place, their times are the grids, so they are read first.
+  Result<LoadedInput> loaded = loadInput(args.input, {args.from, args.allow_outside_paths, args.scale, args.strict, !request.in_place});
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : input_name, loaded.status());
   for (const std::string& warning : loaded.value().warnings) reportWarning(common, input_name, warning);
   if (json_output) warnAboutPassThrough(common, input_name, loaded.value());
@@ -274,14 +300,16 @@ int runResample(const ResampleArguments& args, const CommonOptions& common) {
   if (Status aliased = io::checkNothingWrittenIsRead(reads, writes); !aliased.ok()) return reportError("", aliased);
 
   std::map<std::string, std::string> names;  // for messages
-  Result<std::map<std::string, std::vector<double>>> made = animationGrids(input, args.fps, request.explicit_times, &names);
+  const bool deferred = !request.in_place && (input.format == io::Format::kGltf || input.format == io::Format::kGlb);
+  Result<std::map<std::string, std::vector<double>>> made = animationGrids(input, deferred, args.fps, request.explicit_times, request.in_place, &names);
   if (!made.ok()) return reportError(input_name, made.status());
   std::map<std::string, std::vector<double>>& grids = made.value();
   std::map<std::string, io::SharedGltfTimes> shared_times;
   std::unique_ptr<io::GltfStreamWriter> writer;
   const io::GltfAsset* asset = input.asset.get();  // the writer holds it from here on
   if (!json_output) {
-    Result<std::map<std::string, io::SharedGltfTimes>> encoded = float32Grids(grids, request.explicit_times.empty(), names);
+    const bool uniform = !request.in_place && request.explicit_times.empty();
+    Result<std::map<std::string, io::SharedGltfTimes>> encoded = float32Grids(grids, uniform, names);
     if (!encoded.ok()) return reportError(input_name, encoded.status());
     shared_times = std::move(encoded).value();
     writer = gltfWriter(args, request, input, shared_times);
@@ -293,8 +321,7 @@ int runResample(const ResampleArguments& args, const CommonOptions& common) {
   std::vector<ResampledTrack> results(tracks.size());
   const size_t threads = std::min<size_t>(tracks.size(), args.threads > 0 ? static_cast<size_t>(args.threads)
                                                                            : std::max(1u, std::thread::hardware_concurrency()));
-  const bool deferred = input.format == io::Format::kGltf || input.format == io::Format::kGlb;
-  const ChannelWork work{asset, deferred, grids, request.options, shared_times, writer.get()};
+  const ChannelWork work{asset, deferred, request.in_place, grids, request.options, shared_times, writer.get()};
   if (Status failed = resampleChannels(work, threads, tracks, results); !failed.ok()) return reportError(input_name, failed);
   if (Status met = checkTolerancesMet(tracks, results, args.tolerance_deg); !met.ok()) return reportError(input_name, met);
 

@@ -9,8 +9,8 @@ import os
 import numpy as np
 import pytest
 
-from gltf_oracle import Asset, rotation_angles, sample_many
-from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, largest_differences, meshopt_decoded, run, validate
+from gltf_oracle import Asset
+from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, largest_differences, meshopt_decoded, played_errors, run, validate
 
 DATA = os.path.join(SOURCE_DIR, "tests", "data")
 SOURCES = {
@@ -28,21 +28,6 @@ def glb_of(tmp_path, name):
     return clip
 
 
-def played_errors(output, source):
-    """Per output rotation channel: the largest angle (rad) between the output's playback and
-    the input's, at 240 Hz and at every key of either."""
-    inputs = {(c["animation"], c["node"]): c for c in Asset(str(source)).channels() if c["path"] == "rotation"}
-    errors = []
-    for c in Asset(str(output)).channels():
-        if c["path"] != "rotation":
-            continue
-        reference = inputs[(c["animation"], c["node"])]
-        t0, t1 = reference["times"][0], reference["times"][-1]
-        ts = np.unique(np.concatenate([np.linspace(t0, t1, int((t1 - t0) * 240) + 2), reference["times"], c["times"]]))
-        errors.append(((c["animation"], c["node"]), rotation_angles(sample_many(c, ts), sample_many(reference, ts)).max()))
-    return errors
-
-
 def decoded(path, tmp_path):
     """The output as meshoptimizer's JavaScript decoder reads it, uncompressed."""
     return meshopt_decoded(path, tmp_path / "decoded.gltf")
@@ -50,8 +35,8 @@ def decoded(path, tmp_path):
 
 @pytest.mark.parametrize("storage", ["--quantize", "--compress"])
 @pytest.mark.parametrize("name", ["Fox", "CesiumMan", "CMU 01_01"])
-@pytest.mark.parametrize("options", [["--fps", "30", "--tolerance", "0.1"], ["--fps", "60", "--tolerance", "0.02"], ["--fps", "24"]],
-                         ids=" ".join)
+@pytest.mark.parametrize("options", [["--fps", "30", "--tolerance", "0.1"], ["--fps", "60", "--tolerance", "0.02"], ["--fps", "24"],
+                                     ["--tolerance", "0.04"]], ids=" ".join)
 def test_stored_rotations_play_within_the_tolerance_and_the_report(tmp_path, name, options, storage):
     source = glb_of(tmp_path, name)
     out, report = tmp_path / "out.glb", tmp_path / "report.json"

@@ -10,7 +10,7 @@ from scipy.spatial.transform import Rotation, Slerp
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from gltf_oracle import Asset, rotation_angle, rotation_angles, sample, sample_many  # noqa: E402
-from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, run, validate, write_json  # noqa: E402
+from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, played_errors, run, validate, write_json  # noqa: E402
 
 DATA = os.path.join(SOURCE_DIR, "tests", "data", "gltf")
 
@@ -274,7 +274,8 @@ def test_pipeline_json_to_glb(tmp_path):
     (["--fps", "30", "--tolerance", "-1"], "rotkey: error: --tolerance: must be a positive number, got -1"),
     (["--times", "0,1,0.5"], "rotkey: error: --times must increase strictly: 0.5 follows 1"),
     (["--times", "0,x"], 'rotkey: error: --times: "x" is not a number'),
-    ([], "rotkey: error: resample needs --fps N or --times T0,T1,..."),
+    ([], "rotkey: error: resample needs --fps N, --times T0,T1,... or, to reduce keys in place, --tolerance DEG"),
+        (["--quantize"], "rotkey: error: resample needs --fps N, --times T0,T1,... or, to reduce keys in place, --tolerance DEG"),
     (["--fps", "30", "--method", "cubic"], "rotkey: error: --method cubic: use step, slerp, nlerp, bezier, squad or source"),
     (["--fps", "30", "--times", "0,1"], "rotkey: error: --fps excludes --times"),
 ])
@@ -529,3 +530,28 @@ def test_a_smooth_curve_never_strays_further_than_reported_between_check_points(
         assert worst <= reported + 1e-7, joint
         if tolerance:
             assert reported <= tolerance
+
+
+def test_without_a_grid_a_tolerance_reduces_each_channel_in_place(tmp_path):
+    # Fox's three animations have key rates of their own (24 and 20.7 Hz): each channel keeps a
+    # subset of its own key times, translations every key as it was, rotations within 0.05°.
+    source = os.path.join(SOURCE_DIR, "tests", "data", "gltf", "bevy", "Fox.glb")
+    out, report = tmp_path / "out.glb", tmp_path / "report.json"
+    code, _, err = run("resample", source, "-o", out, "--tolerance", "0.05", "--report", report)
+    assert code == 0, err
+    assert validate(out)[str(out)]["errors"] == 0
+    inputs = {(c["animation"], c["node"], c["path"]): c for c in Asset(source).channels()}
+    outputs = Asset(str(out)).channels()
+    assert len(outputs) == len(inputs)
+    kept = 0
+    for c in outputs:
+        own = inputs[(c["animation"], c["node"], c["path"])]
+        assert set(c["times"]) <= set(own["times"]) and c["times"][0] == own["times"][0] and c["times"][-1] == own["times"][-1]
+        if c["path"] == "rotation":
+            kept += len(c["times"])
+        else:
+            assert np.array_equal(c["times"], own["times"]) and np.array_equal(c["values"], own["values"])
+    assert kept < 0.7 * sum(len(c["times"]) for c in inputs.values() if c["path"] == "rotation")
+    worst = max(e for _, e in played_errors(out, source))
+    reported = max(c["max_error_deg"] for c in json.load(open(report))["channels"] if c["path"] == "rotation")
+    assert np.degrees(worst) <= reported + 1e-6 and reported <= 0.05
