@@ -123,10 +123,10 @@ Status decodeMeshoptFallbacks(const json& document, const std::vector<size_t>& f
   return Status::success();
 }
 
-std::vector<unsigned char> encodeMeshoptQuaternions(const float* xyzw, size_t count, int bits) {
+std::vector<int16_t> filterMeshoptQuaternions(const float* xyzw, size_t count, int bits) {
   std::vector<int16_t> filtered(count * 4);
   meshopt_encodeFilterQuat(filtered.data(), count, 4 * sizeof(int16_t), bits, xyzw);
-  return encodeMeshoptAttributes(reinterpret_cast<const unsigned char*>(filtered.data()), count, 4 * sizeof(int16_t));
+  return filtered;
 }
 
 void meshoptQuatRoundTrip(const double* wxyz, int bits, double* decoded_wxyz) {

@@ -37,9 +37,10 @@ Status decodeMeshoptFallbacks(const nlohmann::ordered_json& document, const std:
 // codec (version 0, which every decoder reads), for a view in ATTRIBUTES mode.
 std::vector<unsigned char> encodeMeshoptAttributes(const unsigned char* data, size_t count, size_t stride);
 
-// `count` unit quaternions (x, y, z, w float32) through the QUATERNION filter at `bits`, then the
-// vertex codec: a view of count × 8 bytes (normalised SHORT) in ATTRIBUTES mode.
-std::vector<unsigned char> encodeMeshoptQuaternions(const float* xyzw, size_t count, int bits);
+// `count` unit quaternions (x, y, z, w float32) through the QUATERNION filter at `bits`: 4 shorts
+// each, for the vertex codec (encodeMeshoptAttributes, stride 8) of a view whose filter is
+// QUATERNION. The bits are stored in each element, so elements of any bits share a view.
+std::vector<int16_t> filterMeshoptQuaternions(const float* xyzw, size_t count, int bits);
 
 // A unit quaternion (w, x, y, z) through meshoptimizer's QUATERNION filter at `bits` (4 to 16)
 // and back, as a player decodes it: what the filter stores of it, exactly.

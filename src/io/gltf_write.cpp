@@ -317,19 +317,52 @@ class Writer {
     copied["byteOffset"] = fallbackOffset(name, view.value("byteLength", size_t(0)));
     return copied;
   }
-  // `piece` (count elements of `stride` bytes) compressed into the binary, its view in the
-  // fallback buffer.
-  json addCompressedView(const SharedBytes& piece, size_t count, size_t stride) {
-    assert(!piece.isReserved() && "a compressed output is laid out after the channels");
-    return compressedView(piece.size(), encodeMeshoptAttributes(piece.data(), count, stride), {{"byteStride", stride}, {"mode", "ATTRIBUTES"}, {"count", count}});
+  // With compress, the animation data of each kind (times, rotations through the QUATERNION
+  // filter, other values of one stride) goes into one compressed view, the accessors at their
+  // offsets in it: a meshopt stream pays a header and a tail of its own and starts its deltas
+  // from zero, which on an asset of many short channels costs more than the keys.
+  struct PackedView {
+    std::string kind;
+    size_t stride = 0;
+    size_t view = 0;  // its index in views_, filled by packViews
+    std::vector<unsigned char> bytes;
+  };
+  std::vector<PackedView> packed_;
+  // An accessor of `count` elements of `stride` bytes at `data`, in the packed view of `kind`.
+  size_t addPackedAccessor(const char* kind, const void* data, size_t count, size_t stride, const char* type, bool shorts) {
+    auto it = std::find_if(packed_.begin(), packed_.end(), [&](const PackedView& p) { return p.kind == kind && p.stride == stride; });
+    if (it == packed_.end()) {
+      views_.push_back(json::object());  // packViews fills it
+      packed_.push_back({kind, stride, views_.size() - 1, {}});
+      it = packed_.end() - 1;
+    }
+    const size_t offset = it->bytes.size();
+    const auto* begin = static_cast<const unsigned char*>(data);
+    it->bytes.insert(it->bytes.end(), begin, begin + count * stride);
+    json accessor = {{"bufferView", it->view}, {"byteOffset", offset}, {"componentType", shorts ? kShort : kFloat}};
+    if (shorts) accessor["normalized"] = true;
+    accessor["count"] = count;
+    accessor["type"] = type;
+    if (offset == 0) accessor.erase("byteOffset");
+    accessors_.push_back(accessor);
+    return accessors_.size() - 1;
   }
   // Rotations (x, y, z, w float32, unit) through meshoptimizer's QUATERNION filter at `bits`:
   // a SHORT normalized accessor whose view holds what the filter decodes to.
   size_t addFilteredQuatAccessor(const std::vector<float>& xyzw, int bits) {
-    const size_t count = xyzw.size() / 4, stride = 4 * sizeof(int16_t);
-    json view = compressedView(count * stride, encodeMeshoptQuaternions(xyzw.data(), count, bits),
-                               {{"byteStride", stride}, {"mode", "ATTRIBUTES"}, {"filter", "QUATERNION"}, {"count", count}});
-    return addAccessor(std::move(view), count, "VEC4", true);
+    const std::vector<int16_t> filtered = filterMeshoptQuaternions(xyzw.data(), xyzw.size() / 4, bits);
+    return addPackedAccessor(kQuaternionFilter, filtered.data(), xyzw.size() / 4, 4 * sizeof(int16_t), "VEC4", true);
+  }
+  static constexpr const char* kQuaternionFilter = "QUATERNION";
+  // Compresses each packed view into the binary.
+  void packViews() {
+    for (PackedView& p : packed_) {
+      const size_t count = p.bytes.size() / p.stride;
+      json compression = {{"byteStride", p.stride}, {"mode", "ATTRIBUTES"}, {"count", count}};
+      if (p.kind == kQuaternionFilter) compression["filter"] = kQuaternionFilter;
+      views_[p.view] = compressedView(p.bytes.size(), encodeMeshoptAttributes(p.bytes.data(), count, p.stride), compression);
+      p.bytes = std::vector<unsigned char>();
+    }
   }
   // A view of `length` bytes as decoded, in the fallback buffer, whose `encoded` bytes go into
   // the binary; `compression` has the extension's other members (byteStride, mode, ...).
@@ -400,10 +433,14 @@ class Writer {
 
   // An accessor over `numbers` float32 numbers (or with `shorts`, normalised SHORT) that are
   // `piece`, appended to the binary.
-  size_t addFloatAccessor(SharedBytes piece, size_t numbers, int components, const char* type, bool shorts = false) {
+  // `kind`: which packed view takes them when compressed.
+  size_t addFloatAccessor(SharedBytes piece, size_t numbers, int components, const char* type, bool shorts = false, const char* kind = "values") {
     const size_t stride = static_cast<size_t>(components) * (shorts ? sizeof(int16_t) : sizeof(float));
-    json view = options_.compress ? addCompressedView(piece, numbers / components, stride) : binary_.addView(std::move(piece));
-    return addAccessor(std::move(view), numbers / components, type, shorts);
+    if (options_.compress) {
+      assert(!piece.isReserved() && "a compressed output is laid out after the channels");
+      return addPackedAccessor(kind, piece.data(), numbers / components, stride, type, shorts);
+    }
+    return addAccessor(binary_.addView(std::move(piece)), numbers / components, type, shorts);
   }
   // An accessor of `count` elements, float32 (or normalised SHORT), over the new `view`.
   size_t addAccessor(json view, size_t count, const char* type, bool shorts) {
@@ -418,16 +455,16 @@ class Writer {
     return accessors_.size() - 1;
   }
   // The same over float32 data, appended as it is.
-  size_t addFloatAccessor(std::shared_ptr<const std::vector<float>> floats, int components, const char* type) {
+  size_t addFloatAccessor(std::shared_ptr<const std::vector<float>> floats, int components, const char* type, const char* kind = "values") {
     const size_t count = floats->size();
     const auto* bytes = reinterpret_cast<const unsigned char*>(floats->data());
-    return addFloatAccessor(SharedBytes(std::move(floats), bytes, count * sizeof(float)), count, components, type);
+    return addFloatAccessor(SharedBytes(std::move(floats), bytes, count * sizeof(float)), count, components, type, false, kind);
   }
 
   // An accessor over times, with the bounds glTF asks of them: its ends, as times increase
   // strictly (encodeGltfTimes refuses others).
   size_t addTimesAccessor(const std::shared_ptr<const std::vector<float>>& times) {
-    const size_t index = addFloatAccessor(times, 1, "SCALAR");
+    const size_t index = addFloatAccessor(times, 1, "SCALAR", "times");
     accessors_[index]["min"] = json::array({static_cast<double>(times->front())});
     accessors_[index]["max"] = json::array({static_cast<double>(times->back())});
     return index;
@@ -522,6 +559,7 @@ class Writer {
       animation["samplers"] = samplers;
       animations.push_back(animation);
     }
+    packViews();
     if (animations.empty()) document_.erase("animations");
     else document_["animations"] = animations;
     return Status::success();

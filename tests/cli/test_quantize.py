@@ -48,6 +48,9 @@ def test_stored_rotations_play_within_the_tolerance_and_the_report(tmp_path, nam
         assert "EXT_meshopt_compression" in doc["extensionsRequired"]
         assert all("EXT_meshopt_compression" in doc["bufferViews"][doc["accessors"][s["output"]]["bufferView"]].get("extensions", {})
                    for a in doc["animations"] for s in a["samplers"])
+        # One compressed view for each kind: times, rotations, other values of one width.
+        views = {doc["accessors"][s[k]]["bufferView"] for a in doc["animations"] for s in a["samplers"] for k in ("input", "output")}
+        assert len(views) <= 4, views
         out = decoded(out, tmp_path)
     written = Asset(str(out))
     rotation_outputs = {s["output"] for a in written.doc["animations"] for ch in a["channels"] if ch["target"]["path"] == "rotation"
@@ -105,9 +108,8 @@ def test_compressed_animation_is_smaller_and_converts_losslessly_beyond_the_roun
             assert len(said) == 1 and f" to {sizes[flag]} bytes (" in said[0], said
         else:
             assert said == []
-    # Fox's 107 short channels gain little (each stream has its own header); CesiumMan's long ones
-    # less than half.
-    assert sizes["--compress"] < (0.6 if name == "CesiumMan" else 1.0) * sizes["--quantize"], sizes
+    # Fox's 107 short channels too: they share one compressed view a kind (a view each: 0.89).
+    assert sizes["--compress"] < 0.65 * sizes["--quantize"], sizes
     # convert --compress: the vertex codec alone, lossless over --quantize's integers.
     code, _, err = run("convert", source, "-o", tmp_path / "q.glb", "--quantize")
     assert code == 0, err
