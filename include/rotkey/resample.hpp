@@ -57,7 +57,8 @@ struct ResampleOptions {
   bool float32_times = false;
   // How rotations will be stored (glTF output), when not as float32: the keys are chosen
   // within what the storage leaves of the tolerance, and the report measures what a player
-  // shows of the stored keys.
+  // shows of the stored keys. Translation, scale and weights channels whose values are all
+  // equal then keep only their first and last keys.
   std::optional<RotationStorage> storage;
 };
 

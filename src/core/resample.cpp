@@ -448,6 +448,15 @@ void reportSigns(const Track& track, CurveSampler& curve, std::optional<Interpol
   }
 }
 
+// Whether every key of `t` has the same values (as float32, with `float32`: as glTF stores them).
+bool holdsStill(const Track& t, bool float32) {
+  const auto stored = [float32](double v) { return float32 ? static_cast<double>(static_cast<float>(v)) : v; };
+  for (size_t i = t.width; i < t.values.size(); ++i) {
+    if (stored(t.values[i]) != stored(t.values[i % t.width])) return false;
+  }
+  return true;
+}
+
 ResampledTrack resampleValues(const Track& track, const std::vector<double>& grid, const ResampleOptions& options) {
   ResampledTrack out;
   Track intended = track;
@@ -457,8 +466,14 @@ ResampledTrack resampleValues(const Track& track, const std::vector<double>& gri
   t.times = grid;
   t.values.assign(grid.size() * track.width, 0.0);
   for (size_t k = 0; k < grid.size(); ++k) sampleValues(intended, snapToKey(track.times, grid[k]), &t.values[k * track.width]);
+  // Compact storage: a channel that holds still plays the same from its two ends, and its two
+  // keys share the times of every other channel that does.
+  if (options.storage && grid.size() > 2 && holdsStill(t, options.float32_times)) {
+    t.times = {grid.front(), grid.back()};
+    t.values.resize(2 * track.width);
+  }
   out.report.keys_in = track.keyCount();
-  out.report.keys_out = grid.size();
+  out.report.keys_out = t.times.size();
   if (options.measure) {
     // A grid time that snaps to a key is that key (snapToKey): the intended curve's key is
     // measured there too, not a rounding step away.

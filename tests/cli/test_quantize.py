@@ -155,3 +155,27 @@ def test_a_turn_past_half_a_revolution_plays_as_reported_through_the_quaternion_
     reported = json.load(open(report))["channels"][0]["max_error_deg"]
     played = np.degrees(max(e for _, e in played_errors(decoded(out, tmp_path), reference)))
     assert played <= reported + 1e-6 and reported <= 0.05
+
+
+@pytest.mark.parametrize("storage", ["--quantize", "--compress"])
+def test_a_channel_that_holds_still_keeps_its_two_ends(tmp_path, storage):
+    t = (np.arange(91) / 30.0).tolist()
+    angle = np.radians(np.linspace(0, 90, 91))
+    turn = np.stack([np.zeros(91), np.sin(angle / 2), np.zeros(91), np.cos(angle / 2)], axis=1).tolist()
+    clip = tmp_path / "clip.json"
+    clip.write_text(json.dumps({"version": 1, "tracks": [
+        {"target": "A", "rotation": "quaternion", "times": t, "values": turn},
+        {"target": "A", "path": "translation", "times": t, "values": [[0.5, 1.25, -2.0]] * 91},
+        {"target": "A", "path": "scale", "times": t, "values": [[1, 1, 1]] * 90 + [[1, 1, 1.001]]}]}))
+    out, report = tmp_path / "out.glb", tmp_path / "report.json"
+    code, _, err = run("resample", clip, "-o", out, "--fps", "30", storage, "--report", report)
+    assert code == 0, err
+    assert validate(out)[str(out)]["errors"] == 0
+    if storage == "--compress":
+        out = decoded(out, tmp_path)
+    by_path = {c["path"]: c for c in Asset(str(out)).channels()}
+    assert np.array_equal(by_path["translation"]["times"], np.float32([0, 3]))
+    assert np.array_equal(np.reshape(by_path["translation"]["values"], (-1, 3)), [[0.5, 1.25, -2.0]] * 2)
+    assert len(by_path["scale"]["times"]) == 91 and len(by_path["rotation"]["times"]) == 91
+    keys = {c["path"]: c["keys_out"] for c in json.load(open(report))["channels"]}
+    assert keys == {"rotation": 91, "translation": 2, "scale": 91}
