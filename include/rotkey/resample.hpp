@@ -37,9 +37,13 @@ constexpr double kMeasureSlackRad = 2e-5;
 // decodes of a unit key at each precision the storage offers, the coarsest first. Resampling
 // takes the coarsest whose keys stay within a quarter of the tolerance (without one, the finest)
 // and reports it (ResampleReport::storage_precision). `decoded` must be deterministic.
+// With `stored_bytes` (what a track's keys take stored at a precision, with their times or with
+// times shared), a tolerance may instead keep every dense key at a coarser precision, when that
+// stores smaller than the reduced keys.
 struct RotationStorage {
   std::vector<int> precisions;
   std::function<Quat(const Quat& unit, int precision)> decoded;
+  std::function<size_t(const Track& keys, int precision, bool with_times)> stored_bytes;
 };
 
 struct ResampleOptions {

@@ -868,12 +868,31 @@ StoragePlan planStorage(const ResampleOptions& options, const std::vector<Quat>&
   return {};
 }
 
-// measurePlayback for stored keys (`played`: them decoded and normalised). A stored key is off
-// its own by up to `offset`, and between two neighbouring
-// points that offset can grow the error past theirs by a third-order term, at most θ²/8 of it
-// over an arc of θ between them (docs/numerics.md): each gap between points adds that to the
-// larger of their errors.
-ErrorSums measureStoredPlayback(const Track& played, const KeySequence& dense, const CheckPoints& checks, double offset) {
+// What a player shows of `keys` stored at `precision`: decoded and normalised, and how far the
+// farthest is from its own.
+struct StoredPlayback {
+  Track played;
+  double offset = 0;
+};
+StoredPlayback storedPlayback(const Track& keys, const RotationStorage& storage, int precision) {
+  StoredPlayback out{keys, 0};
+  for (size_t k = 0; k < keys.rotations.size(); ++k) {
+    const Quat unit = quatNormalize(keys.rotations[k]);
+    // A storage may negate a key (meshopt's QUATERNION filter keeps its largest component
+    // positive); glTF players take the short way between neighbours, which is this sign's.
+    out.played.rotations[k] = matchSign(unit, quatNormalize(storage.decoded(unit, precision)));
+    out.offset = std::max(out.offset, angularDistance(out.played.rotations[k], unit));
+  }
+  return out;
+}
+
+// measurePlayback for stored keys. A stored key is off its own by up to `offset`, and between
+// two neighbouring points that offset can grow the error past theirs by a third-order term, at
+// most θ²/8 of it over an arc of θ between them (docs/numerics.md): each gap between points adds
+// that to the larger of their errors.
+ErrorSums measureStoredPlayback(const StoredPlayback& stored, const KeySequence& dense, const CheckPoints& checks) {
+  const Track& played = stored.played;
+  const double offset = stored.offset;
   ErrorSums errors;
   std::optional<RotationCurve> played_curve;
   std::optional<CurveSampler> step_played;
@@ -901,6 +920,43 @@ ErrorSums measureStoredPlayback(const Track& played, const KeySequence& dense, c
     previous_error = e;
   }
   return errors;
+}
+
+// The largest error between check points, from the largest at them: a chord strays from the
+// curve by at most `excess` more between them than at them.
+double withExcess(double max_rad, double excess) {
+  if (excess <= 0) return max_rad;
+  const double chord = std::sqrt(chordSquaredFromAngle(max_rad)) + excess;
+  return angleFromChordSquared(chord * chord);
+}
+
+// Compact storage: when reduction keeps most keys, every key at a coarser precision can store in
+// fewer bytes (and shares the grid's times with the other channels): the reduced keys in
+// `result` are replaced by all of `dense`, at the coarsest precision whose playback stays within
+// `tolerance`, if RotationStorage::stored_bytes says that is smaller.
+constexpr double kEveryKeyWorthTrying = 0.4;  // of the dense keys kept: below, reduction wins
+void keepEveryKeyIfSmaller(const KeySequence& dense, const CheckPoints& checks, const std::vector<double>& grid, double excess, double tolerance,
+                           const RotationStorage& storage, Track& result, ResampleReport& report) {
+  if (result.keyCount() <= 2 || static_cast<double>(result.keyCount()) < kEveryKeyWorthTrying * static_cast<double>(dense.times.size())) return;
+  Track every = result;
+  every.times = dense.times;
+  every.rotations = dense.values;
+  const bool own_times = every.times != grid;
+  const size_t reduced_bytes = storage.stored_bytes(result, report.storage_precision, result.times != grid);
+  for (int precision : storage.precisions) {
+    if (precision > report.storage_precision) break;
+    const StoredPlayback stored = storedPlayback(every, storage, precision);
+    if (stored.offset > tolerance) continue;
+    if (storage.stored_bytes(every, precision, own_times) >= reduced_bytes) break;  // finer ones are no smaller
+    const ErrorSums errors = measureStoredPlayback(stored, dense, checks);
+    const double max_rad = withExcess(errors.max_rad, excess);
+    if (max_rad > tolerance) continue;
+    report.storage_precision = precision;
+    report.max_error_rad = max_rad;
+    report.rms_error_rad = errors.points ? std::sqrt(errors.sum_squared / errors.points) : 0;
+    result = std::move(every);
+    return;
+  }
 }
 
 // `rotations`: the track's (its own are not read).
@@ -972,27 +1028,14 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   result.times = std::move(keys.times);
   result.rotations = std::move(keys.values);
   if (storage.precision != 0) report.storage_precision = storage.precision;
-  if (storage.precision != 0 && measuring) {
-    Track played = result;  // what a player shows: the stored keys, decoded and normalised
-    double offset = 0;      // the largest of the stored keys from their own
-    for (size_t k = 0; k < result.rotations.size(); ++k) {
-      const Quat unit = quatNormalize(result.rotations[k]);
-      // A storage may negate a key (meshopt's QUATERNION filter keeps its largest component
-      // positive); glTF players take the short way between neighbours, which is this sign's.
-      played.rotations[k] = matchSign(unit, quatNormalize(options.storage->decoded(unit, storage.precision)));
-      offset = std::max(offset, angularDistance(played.rotations[k], unit));
-    }
-    errors = measureStoredPlayback(played, dense, checks, offset);
-  }
+  if (storage.precision != 0 && measuring) errors = measureStoredPlayback(storedPlayback(result, *options.storage, storage.precision), dense, checks);
   if (measuring && !errors) errors = measurePlayback(result, dense, checks);
   if (errors) {
-    report.max_error_rad = errors->max_rad;
+    report.max_error_rad = withExcess(errors->max_rad, excess);
     report.rms_error_rad = errors->points ? std::sqrt(errors->sum_squared / errors->points) : 0;
   }
-  // Between check points a chord strays from the curve by at most `excess` more than at them.
-  if (excess > 0) {
-    const double chord = std::sqrt(chordSquaredFromAngle(report.max_error_rad)) + excess;
-    report.max_error_rad = angleFromChordSquared(chord * chord);
+  if (requested.tolerance_rad && storage.precision != 0 && options.storage->stored_bytes) {
+    keepEveryKeyIfSmaller(dense, checks, grid, excess, *requested.tolerance_rad, *options.storage, result, report);
   }
   if (requested.tolerance_rad && report.max_error_rad > *requested.tolerance_rad) report.unmet_error_rad = report.max_error_rad;
   if (!options.measure) report.max_error_rad = report.rms_error_rad = 0;  // only the warning asked

@@ -104,9 +104,21 @@ std::optional<RotationStorage> rotationStorage(const GltfWriteOptions& options) 
       meshoptQuatRoundTrip(wxyz, bits, decoded);
       return Quat(decoded[0], decoded[1], decoded[2], decoded[3]);
     };
+    storage.stored_bytes = [](const Track& keys, int bits, bool with_times) {
+      std::vector<float> xyzw, times;
+      xyzw.reserve(4 * keys.rotations.size());
+      for (const Quat& q : keys.rotations) xyzw.insert(xyzw.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
+      const std::vector<int16_t> filtered = filterMeshoptQuaternions(xyzw.data(), keys.rotations.size(), bits);
+      size_t bytes = encodeMeshoptAttributes(reinterpret_cast<const unsigned char*>(filtered.data()), keys.rotations.size(), 4 * sizeof(int16_t)).size();
+      if (with_times) {
+        for (double t : keys.times) times.push_back(static_cast<float>(t));
+        bytes += encodeMeshoptAttributes(reinterpret_cast<const unsigned char*>(times.data()), times.size(), sizeof(float)).size();
+      }
+      return bytes;
+    };
     return storage;
   }
-  if (options.quantize_rotations) return RotationStorage{{16}, [](const Quat& unit, int) { return storedAsSnorm16(unit); }};
+  if (options.quantize_rotations) return RotationStorage{{16}, [](const Quat& unit, int) { return storedAsSnorm16(unit); }, nullptr};
   return std::nullopt;
 }
 

@@ -346,6 +346,58 @@ TEST(Resample, NotMeasuredAToleranceKeepsTheSameKeysAndStillSaysWhereItIsNotMet)
   EXPECT_EQ(b.report.warnings, a.report.warnings);
 }
 
+// A storage that rounds each component to a multiple of 2^-precision, whose keys take
+// `precision` bytes each and times 8 bytes each: times are dear, as meshopt's are.
+RotationStorage roundingStorage() {
+  RotationStorage storage;
+  for (int p = 6; p <= 16; ++p) storage.precisions.push_back(p);
+  storage.decoded = [](const Quat& q, int p) {
+    const auto round = [p](double v) { return std::round(std::ldexp(v, p)) / std::ldexp(1.0, p); };
+    return quatNormalize(Quat(round(q.w), round(q.x), round(q.y), round(q.z)));
+  };
+  storage.stored_bytes = [](const Track& keys, int p, bool with_times) { return keys.keyCount() * (static_cast<size_t>(p) + (with_times ? 8 : 0)); };
+  return storage;
+}
+
+TEST(Resample, CompactStorageKeepsEveryKeyCoarserWhereThatStoresSmaller) {
+  // A slow turn with a jitter of about 0.05° at 120 Hz (mocap): reducing within 0.1° keeps most
+  // keys, each with a time of its own, where every key shares the grid's times.
+  std::mt19937 random(7);
+  std::normal_distribution<double> jitter(0, 0.05 * kPi / 180);
+  std::vector<double> times;
+  std::vector<Quat> noisy, smooth;
+  for (int k = 0; k < 240; ++k) {
+    times.push_back(k / 120.0);
+    noisy.push_back(quatMultiply(aboutAxis(Vec3(0, 0, 1), 0.3 * k / 120.0), aboutAxis(Vec3(1, 0, 0), jitter(random))));
+    smooth.push_back(aboutAxis(Vec3(0, 0, 1), 0.3 * k / 120.0));
+  }
+  ResampleOptions options;
+  options.tolerance_rad = 0.1 * kPi / 180;
+  options.float32_times = true;
+  options.storage = roundingStorage();
+  ResampleOptions without_choice = options;
+  without_choice.storage->stored_bytes = nullptr;
+  const ResampledTrack every = resampleTrack(slerpTrack(times, noisy), times, options);
+  const ResampledTrack reduced = resampleTrack(slerpTrack(times, noisy), times, without_choice);
+  ASSERT_LT(reduced.track.keyCount(), times.size());
+  ASSERT_GT(reduced.track.keyCount(), times.size() * 2 / 5);
+  EXPECT_EQ(every.track.times, times);
+  EXPECT_LT(every.report.storage_precision, reduced.report.storage_precision);
+  EXPECT_LT(options.storage->stored_bytes(every.track, every.report.storage_precision, false),
+            options.storage->stored_bytes(reduced.track, reduced.report.storage_precision, true));
+  // Within the tolerance as played: each stored key, decoded, against its own (the curve is
+  // the chain of these keys, so between keys the error is at most the larger of its ends').
+  double worst = 0;
+  for (size_t k = 0; k < times.size(); ++k) {
+    worst = std::max(worst, angularDistance(options.storage->decoded(noisy[k], every.report.storage_precision), noisy[k]));
+  }
+  EXPECT_LE(worst, every.report.max_error_rad + 1e-12);
+  EXPECT_LE(every.report.max_error_rad, *options.tolerance_rad);
+  // A smooth turn reduces to its ends, which no coarser storage of every key beats.
+  const ResampledTrack turn = resampleTrack(slerpTrack(times, smooth), times, options);
+  EXPECT_EQ(turn.track.keyCount(), 2u);
+}
+
 TEST(Reduce, DecidesEveryChordAsItsPointByPointErrorDoes) {
   // Smooth motions fast enough that most chords end within a few thousandths of the tolerance
   // of it somewhere: where ChordParabola decides a chord, its decision is the one a Chord's
