@@ -42,31 +42,59 @@ std::string channelName(const Track& track) {
   return (track.target.empty() ? "node " + std::to_string(track.node) : "\"" + track.target + "\"") + " " + pathName(track.path);
 }
 
-// The grid track n is resampled on: its animation's, or in place (no --fps/--times) its own
-// key times.
-std::string gridKey(const Track& t, size_t n, bool in_place) {
-  return in_place ? "#track " + std::to_string(n) : animationKey(t);
+// The grids of the tracks: each animation's, or in place (no --fps/--times) each track's own
+// key times, once for tracks that read the same glTF input accessor.
+struct Grids {
+  std::map<std::string, std::vector<double>> by_key;
+  std::vector<std::string> key_of_track;
+  const std::vector<double>& of(size_t track) const { return by_key.at(key_of_track[track]); }
+};
+
+// In place: each track's own times, deferred glTF tracks' read here; tracks whose times are
+// equal (a channel each of one clip, with an input accessor each) share one grid.
+Result<Grids> ownTimes(const LoadedInput& input, bool deferred, std::map<std::string, std::string>* names) {
+  Grids grids;
+  std::map<size_t, std::string> by_accessor;
+  std::multimap<std::pair<size_t, double>, std::string> by_size_and_end;  // where equal times may be
+  for (size_t n = 0; n < input.clip.tracks.size(); ++n) {
+    const Track& t = input.clip.tracks[n];
+    const size_t accessor = deferred ? io::deferredInputAccessor(*input.asset, t) : 0;
+    if (auto it = by_accessor.find(accessor); deferred && it != by_accessor.end()) {
+      grids.key_of_track.push_back(it->second);
+      continue;
+    }
+    Track times = t;  // deferred: without keys
+    if (deferred) {
+      if (Status read = io::readDeferredTimes(*input.asset, times); !read.ok()) return read;
+    }
+    std::string key = "#track " + std::to_string(n);
+    const auto [first, last] = by_size_and_end.equal_range({times.times.size(), times.times.back()});
+    const auto same = std::find_if(first, last, [&](const auto& entry) { return grids.by_key.at(entry.second) == times.times; });
+    if (same != last) {
+      key = same->second;
+    } else {
+      names->emplace(key, channelName(t));
+      by_size_and_end.emplace(std::make_pair(times.times.size(), times.times.back()), key);
+      grids.by_key[key] = std::move(times.times);
+    }
+    if (deferred) by_accessor.emplace(accessor, key);
+    grids.key_of_track.push_back(key);
+  }
+  return grids;
 }
 
-// The grid of each animation (by gridKey): explicit_times, or every 1/fps from the first key of
-// any of its channels through the last; in place, each track's own times. names[key] says "the
-// clip", "animation X" or the channel, for messages. Errors: kUnmet for a grid of more than
-// kMaxGridTimes times.
-Result<std::map<std::string, std::vector<double>>> animationGrids(const LoadedInput& input, bool deferred, double fps,
-                                                                  const std::vector<double>& explicit_times, bool in_place,
-                                                                  std::map<std::string, std::string>* names) {
-  std::map<std::string, std::vector<double>> grids;
-  if (in_place) {
-    for (size_t n = 0; n < input.clip.tracks.size(); ++n) {
-      const Track& t = input.clip.tracks[n];
-      names->emplace(gridKey(t, n, true), channelName(t));
-      grids[gridKey(t, n, true)] = t.times;
-    }
-    return grids;
-  }
+// The grid of each animation: explicit_times, or every 1/fps from the first key of any of its
+// channels through the last; in place, ownTimes. names[key] says "the clip", "animation X" or
+// the channel, for messages. Errors: kUnmet for a grid of more than kMaxGridTimes times; in
+// place, the input's.
+Result<Grids> animationGrids(const LoadedInput& input, bool deferred, double fps, const std::vector<double>& explicit_times, bool in_place,
+                             std::map<std::string, std::string>* names) {
+  if (in_place) return ownTimes(input, deferred, names);
+  Grids grids;
   std::map<std::string, std::pair<double, double>> spans;
   for (size_t n = 0; n < input.clip.tracks.size(); ++n) {
     const Track& t = input.clip.tracks[n];
+    grids.key_of_track.push_back(animationKey(t));
     names->emplace(animationKey(t), t.animation.empty() ? std::string("the clip") : "animation \"" + t.animation + "\"");
     const std::pair<double, double> span = deferred ? input.time_spans[n] : std::make_pair(t.times.front(), t.times.back());
     auto [it, inserted] = spans.emplace(animationKey(t), span);
@@ -82,7 +110,7 @@ Result<std::map<std::string, std::vector<double>>> animationGrids(const LoadedIn
                                           formatNumberShort(fps) + " fps is " + formatNumberShort(size) + " times, more than the " +
                                           std::to_string(static_cast<size_t>(kMaxGridTimes)) + " rotkey samples (lower --fps)"};
     }
-    grids[key] = explicit_times.empty() ? uniformGrid(span.first, span.second, fps) : explicit_times;
+    grids.by_key[key] = explicit_times.empty() ? uniformGrid(span.first, span.second, fps) : explicit_times;
   }
   return grids;
 }
@@ -91,8 +119,7 @@ Result<std::map<std::string, std::vector<double>>> animationGrids(const LoadedIn
 struct ChannelWork {
   const io::GltfAsset* asset;  // where deferred keys are read from
   bool deferred;               // glTF input: keys are read in the workers
-  bool in_place;               // each track on its own times (gridKey)
-  const std::map<std::string, std::vector<double>>& grids;
+  const Grids& grids;
   const ResampleOptions& options;
   const std::map<std::string, io::SharedGltfTimes>& shared_times;  // glTF output: the grids in float32
   io::GltfStreamWriter* writer;  // glTF output, else null
@@ -119,10 +146,9 @@ Status resampleChannels(const ChannelWork& work, size_t threads, std::vector<Tra
         if (!read_errors[n].ok()) continue;
       }
       // Its rotations become the curve's keys; the rest of the track stays for what follows.
-      const std::string grid = gridKey(track, n, work.in_place);
-      results[n] = resampleTrack(std::move(track), work.grids.at(grid), work.options, std::move(continuous_signs));
+      results[n] = resampleTrack(std::move(track), work.grids.of(n), work.options, std::move(continuous_signs));
       if (work.writer != nullptr) {
-        encode_errors[n] = work.writer->put(n, results[n].track, &work.shared_times.at(grid), results[n].report.storage_precision);
+        encode_errors[n] = work.writer->put(n, results[n].track, &work.shared_times.at(work.grids.key_of_track[n]), results[n].report.storage_precision);
         results[n].track = emptyLike(results[n].track);  // its doubles are done with
       }
       track = emptyLike(track);  // the input's keys are done with: input and output are not both held
@@ -208,7 +234,7 @@ Result<std::map<std::string, io::SharedGltfTimes>> float32Grids(std::map<std::st
 
 // The glTF writer for the resampled tracks: planned from them as they would be with one key a
 // grid time, so that a big output is written while the channels are done.
-std::unique_ptr<io::GltfStreamWriter> gltfWriter(const ResampleArguments& args, const ResampleRequest& request, LoadedInput& input,
+std::unique_ptr<io::GltfStreamWriter> gltfWriter(const ResampleArguments& args, const ResampleRequest& request, LoadedInput& input, const Grids& grids,
                                                  const std::map<std::string, io::SharedGltfTimes>& shared_times) {
   const io::GltfWriteOptions options = gltfOutputOf(args, request.output_format);
   const std::vector<Track>& tracks = input.clip.tracks;
@@ -218,7 +244,7 @@ std::unique_ptr<io::GltfStreamWriter> gltfWriter(const ResampleArguments& args, 
   std::vector<std::shared_ptr<const std::vector<float>>> times;
   for (size_t n = 0; n < tracks.size(); ++n) {
     shapes.tracks.push_back(resampledTrackWithoutKeys(tracks[n], request.options.method));
-    times.push_back(shared_times.at(gridKey(tracks[n], n, request.in_place)).floats);
+    times.push_back(shared_times.at(grids.key_of_track[n]).floats);
   }
   return std::make_unique<io::GltfStreamWriter>(std::move(input.asset), options, shapes, times);
 }
@@ -286,9 +312,8 @@ int runResample(const ResampleArguments& args, const CommonOptions& common) {
   Status spared = io::checkStandardOutputIsNotAnInput({args.input}, {args.output, args.report});
   if (!spared.ok()) return reportError("", spared);
   const std::string input_name = displayName(args.input);
-  // glTF keys are read channel by channel below, so that all of them are never decoded at once;
-  // in place, their times are the grids, so they are read first.
-  Result<LoadedInput> loaded = loadInput(args.input, {args.from, args.allow_outside_paths, args.scale, args.strict, !request.in_place});
+  // glTF keys are read channel by channel below, so that all of them are never decoded at once.
+  Result<LoadedInput> loaded = loadInput(args.input, {args.from, args.allow_outside_paths, args.scale, args.strict, true});
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : input_name, loaded.status());
   for (const std::string& warning : loaded.value().warnings) reportWarning(common, input_name, warning);
   if (json_output) warnAboutPassThrough(common, input_name, loaded.value());
@@ -300,19 +325,19 @@ int runResample(const ResampleArguments& args, const CommonOptions& common) {
   if (Status aliased = io::checkNothingWrittenIsRead(reads, writes); !aliased.ok()) return reportError("", aliased);
 
   std::map<std::string, std::string> names;  // for messages
-  const bool deferred = !request.in_place && (input.format == io::Format::kGltf || input.format == io::Format::kGlb);
-  Result<std::map<std::string, std::vector<double>>> made = animationGrids(input, deferred, args.fps, request.explicit_times, request.in_place, &names);
+  const bool deferred = input.format == io::Format::kGltf || input.format == io::Format::kGlb;
+  Result<Grids> made = animationGrids(input, deferred, args.fps, request.explicit_times, request.in_place, &names);
   if (!made.ok()) return reportError(input_name, made.status());
-  std::map<std::string, std::vector<double>>& grids = made.value();
+  Grids& grids = made.value();
   std::map<std::string, io::SharedGltfTimes> shared_times;
   std::unique_ptr<io::GltfStreamWriter> writer;
   const io::GltfAsset* asset = input.asset.get();  // the writer holds it from here on
   if (!json_output) {
     const bool uniform = !request.in_place && request.explicit_times.empty();
-    Result<std::map<std::string, io::SharedGltfTimes>> encoded = float32Grids(grids, uniform, names);
+    Result<std::map<std::string, io::SharedGltfTimes>> encoded = float32Grids(grids.by_key, uniform, names);
     if (!encoded.ok()) return reportError(input_name, encoded.status());
     shared_times = std::move(encoded).value();
-    writer = gltfWriter(args, request, input, shared_times);
+    writer = gltfWriter(args, request, input, grids, shared_times);
   }
 
   // Channels are independent: workers take them in turn, results land by index, so the output
@@ -321,7 +346,7 @@ int runResample(const ResampleArguments& args, const CommonOptions& common) {
   std::vector<ResampledTrack> results(tracks.size());
   const size_t threads = std::min<size_t>(tracks.size(), args.threads > 0 ? static_cast<size_t>(args.threads)
                                                                            : std::max(1u, std::thread::hardware_concurrency()));
-  const ChannelWork work{asset, deferred, request.in_place, grids, request.options, shared_times, writer.get()};
+  const ChannelWork work{asset, deferred, grids, request.options, shared_times, writer.get()};
   if (Status failed = resampleChannels(work, threads, tracks, results); !failed.ok()) return reportError(input_name, failed);
   if (Status met = checkTolerancesMet(tracks, results, args.tolerance_deg); !met.ok()) return reportError(input_name, met);
 

@@ -592,17 +592,34 @@ Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options) {
   return result;
 }
 
-Status readDeferredKeys(const GltfAsset& asset, Track& track, std::optional<SignReport>* continuous_signs) {
-  // read() checked the way to the sampler and its input accessor.
+namespace {
+
+// The sampler of a track readGltf deferred, and its place for messages; read() checked the way.
+std::pair<const json*, std::string> deferredSampler(const GltfAsset& asset, const Track& track) {
   const json& animation = asset.document["animations"][static_cast<size_t>(track.source_animation)];
   const size_t s = animation["channels"][static_cast<size_t>(track.source_channel)]["sampler"].get<size_t>();
-  const json& sampler = animation["samplers"][s];
-  const std::string where = "animations[" + std::to_string(track.source_animation) + "].samplers[" + std::to_string(s) + "]";
-  Result<AccessorValues> times = readAccessor(asset.document, asset.buffers, sampler["input"], where + ".input", "SCALAR", {kFloat});
+  return {&animation["samplers"][s], "animations[" + std::to_string(track.source_animation) + "].samplers[" + std::to_string(s) + "]"};
+}
+
+}  // namespace
+
+size_t deferredInputAccessor(const GltfAsset& asset, const Track& track) {
+  return (*deferredSampler(asset, track).first)["input"].get<size_t>();
+}
+
+Status readDeferredTimes(const GltfAsset& asset, Track& track) {
+  const auto [sampler, where] = deferredSampler(asset, track);
+  Result<AccessorValues> times = readAccessor(asset.document, asset.buffers, (*sampler)["input"], where + ".input", "SCALAR", {kFloat});
   if (!times.ok()) return times.status();
   Status read = AnimationReader::readTimes(times.value(), where, track);
-  if (!read.ok()) return read;
   times.value().dropPages();
+  return read;
+}
+
+Status readDeferredKeys(const GltfAsset& asset, Track& track, std::optional<SignReport>* continuous_signs) {
+  if (Status read = readDeferredTimes(asset, track); !read.ok()) return read;
+  const auto [sampler_pointer, where] = deferredSampler(asset, track);
+  const json& sampler = *sampler_pointer;
   Clip unused_clip;
   std::vector<GltfAsset::PassThrough> unused_pass_through;
   AnimationReader reader(asset, unused_clip, unused_pass_through, false);

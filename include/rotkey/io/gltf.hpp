@@ -59,6 +59,10 @@ Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options);
 // STEP rotation keys are also made sign-continuous as they are read, and their report (that
 // of makeSignsContinuousReporting) is put there; other tracks leave it empty.
 Status readDeferredKeys(const GltfAsset& asset, Track& track, std::optional<SignReport>* continuous_signs = nullptr);
+// Of a track readGltf deferred: the index of its sampler's input accessor (tracks with the same
+// one have the same times), and its times alone, read into it with readDeferredKeys' errors.
+size_t deferredInputAccessor(const GltfAsset& asset, const Track& track);
+Status readDeferredTimes(const GltfAsset& asset, Track& track);
 
 struct GltfWriteOptions {
   std::string output_path;  // decides the name of the .bin beside a .gltf; "-" embeds
