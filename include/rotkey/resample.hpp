@@ -42,7 +42,9 @@ constexpr double kMeasureSlackRad = 2e-5;
 // stores smaller than the reduced keys.
 struct RotationStorage {
   std::vector<int> precisions;
-  std::function<Quat(const Quat& unit, int precision)> decoded;
+  // What a player decodes of unit quaternions stored at a precision (not normalised), one for
+  // each: decoded(units, precision, out).
+  std::function<void(const std::vector<Quat>&, int, std::vector<Quat>&)> decoded;
   std::function<size_t(const Track& keys, int precision, bool with_times)> stored_bytes;
 };
 

@@ -2,6 +2,7 @@
 #include "rotkey/resample.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -852,12 +853,12 @@ StoragePlan planStorage(const ResampleOptions& options, const std::vector<Quat>&
   const RotationStorage& storage = *options.storage;
   // At most 256 keys, spread over the track: the storage's error hardly depends on the key.
   const size_t step = std::max<size_t>(1, keys.size() / 256);
+  std::vector<Quat> sample, decoded;
+  for (size_t k = 0; k < keys.size(); k += step) sample.push_back(quatNormalize(keys[k]));
   const auto allowance = [&](int precision) {
+    storage.decoded(sample, precision, decoded);
     double worst = 0;
-    for (size_t k = 0; k < keys.size(); k += step) {
-      const Quat unit = quatNormalize(keys[k]);
-      worst = std::max(worst, angularDistance(quatNormalize(storage.decoded(unit, precision)), unit));
-    }
+    for (size_t k = 0; k < sample.size(); ++k) worst = std::max(worst, angularDistance(quatNormalize(decoded[k]), sample[k]));
     return 1.5 * worst;
   };
   if (!options.tolerance_rad) return {storage.precisions.back(), allowance(storage.precisions.back())};
@@ -876,20 +877,25 @@ struct StoredPlayback {
 };
 StoredPlayback storedPlayback(const Track& keys, const RotationStorage& storage, int precision) {
   StoredPlayback out{keys, 0};
-  for (size_t k = 0; k < keys.rotations.size(); ++k) {
-    const Quat unit = quatNormalize(keys.rotations[k]);
+  std::vector<Quat>& played = out.played.rotations;
+  for (Quat& q : played) q = quatNormalize(q);
+  const std::vector<Quat> units = played;
+  storage.decoded(units, precision, played);
+  double farthest = 0;  // as a squared chord, which grows with the angle
+  for (size_t k = 0; k < played.size(); ++k) {
     // A storage may negate a key (meshopt's QUATERNION filter keeps its largest component
     // positive); glTF players take the short way between neighbours, which is this sign's.
-    out.played.rotations[k] = matchSign(unit, quatNormalize(storage.decoded(unit, precision)));
-    out.offset = std::max(out.offset, angularDistance(out.played.rotations[k], unit));
+    played[k] = matchSign(units[k], quatNormalize(played[k]));
+    farthest = std::max(farthest, chordSquared(played[k], units[k]));
   }
+  out.offset = angleFromChordSquared(farthest);
   return out;
 }
 
 // measurePlayback for stored keys. A stored key is off its own by up to `offset`, and between
 // two neighbouring points that offset can grow the error past theirs by a third-order term, at
-// most θ²/8 of it over an arc of θ between them (docs/numerics.md): each gap between points adds
-// that to the larger of their errors.
+// most θ²/8 of it over an arc of θ between them (docs/numerics.md): the largest error at a point
+// and the largest such term bound the error everywhere.
 ErrorSums measureStoredPlayback(const StoredPlayback& stored, const KeySequence& dense, const CheckPoints& checks) {
   const Track& played = stored.played;
   const double offset = stored.offset;
@@ -899,27 +905,45 @@ ErrorSums measureStoredPlayback(const StoredPlayback& stored, const KeySequence&
   const bool slerp_played = played.interpolation == Interpolation::kSlerp;
   if (!slerp_played) step_played.emplace(played_curve.emplace(played));
   SlerpPlayback played_slerp(played);
-  // The points in time order: dense keys and check points merged.
-  std::vector<std::pair<double, const Quat*>> points;
-  points.reserve(dense.times.size() + checks.times.size());
-  for (size_t k = 0; k < dense.times.size(); ++k) points.emplace_back(dense.times[k], &dense.values[k]);
-  for (size_t c = 0; c < checks.times.size(); ++c) points.emplace_back(checks.times[c], &checks.values[c]);
-  std::stable_sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  double previous_error = 0;
-  for (size_t i = 0; i < points.size(); ++i) {
-    const auto& [t, intended] = points[i];
-    const double e = angleFromChordSquared(chordSquared(slerp_played ? played_slerp.at(t) : step_played->at(t), *intended));
-    errors.sum_squared += e * e;
+  // Each gap's bound is at most the largest error at a point plus the largest gap's term: the
+  // points are compared as squared chords, and only the largest becomes an angle.
+  double largest_chord_squared = 0, largest_arc_squared = 0;
+  const Quat* previous = nullptr;
+  const auto measure = [&](double t, const Quat& intended) {
+    const double c = chordSquared(slerp_played ? played_slerp.at(t) : step_played->at(t), intended);
+    errors.sum_squared += squaredAngleFromChordSquared(c);
     ++errors.points;
-    double bound = e;
-    if (i > 0) {
-      const double arc = angularDistanceUpperBound(*points[i - 1].second, *intended);
-      bound = std::max(e, previous_error) + offset * arc * arc / 8;
+    largest_chord_squared = std::max(largest_chord_squared, c);
+    if (previous != nullptr) {
+      const double arc = angularDistanceUpperBound(*previous, intended);
+      largest_arc_squared = std::max(largest_arc_squared, arc * arc);
     }
-    errors.max_rad = std::max(errors.max_rad, bound);
-    previous_error = e;
+    previous = &intended;
+  };
+  // The points in time order, a dense key before a check point at its time: both lists are
+  // sorted (check points interval by interval), and merged as they are walked.
+  assert(std::is_sorted(checks.times.begin(), checks.times.end()));
+  for (size_t k = 0, c = 0; k < dense.times.size() || c < checks.times.size();) {
+    if (c == checks.times.size() || (k < dense.times.size() && dense.times[k] <= checks.times[c])) {
+      measure(dense.times[k], dense.values[k]);
+      ++k;
+    } else {
+      measure(checks.times[c], checks.values[c]);
+      ++c;
+    }
   }
+  errors.max_rad = angleFromChordSquared(largest_chord_squared) + offset * largest_arc_squared / 8;
   return errors;
+}
+
+// How much farther than its keys' the playback of keys each moved (by the same small angle) can
+// move: slerp over an arc of φ (a rotation angle) moves at most 1/cos(φ/4) as far as its ends
+// (docs/numerics.md); step keys, as far.
+double slerpGrowth(const Track& keys) {
+  if (keys.interpolation != Interpolation::kSlerp) return 1;
+  double largest = 0;  // squared chord of the longest arc
+  for (size_t k = 1; k < keys.rotations.size(); ++k) largest = std::max(largest, chordSquared(keys.rotations[k - 1], keys.rotations[k]));
+  return 1 / std::cos(angleFromChordSquared(largest) / 4);
 }
 
 // The largest error between check points, from the largest at them: a chord strays from the
@@ -930,24 +954,41 @@ double withExcess(double max_rad, double excess) {
   return angleFromChordSquared(chord * chord);
 }
 
+// A track like `shape` with the keys from time `from` through `to` of `times` and `rotations`.
+Track keysBetween(const Track& shape, const std::vector<double>& times, const std::vector<Quat>& rotations, double from, double to) {
+  Track out = emptyLike(shape);
+  const auto begin = std::lower_bound(times.begin(), times.end(), from), end = std::upper_bound(times.begin(), times.end(), to);
+  out.times.assign(begin, end);
+  out.rotations.assign(rotations.begin() + (begin - times.begin()), rotations.begin() + (end - times.begin()));
+  return out;
+}
+
 // Compact storage: when reduction keeps most keys, every key at a coarser precision can store in
 // fewer bytes (and shares the grid's times with the other channels): the reduced keys in
 // `result` are replaced by all of `dense`, at the coarsest precision whose playback stays within
-// `tolerance`, if RotationStorage::stored_bytes says that is smaller.
+// `tolerance`, if RotationStorage::stored_bytes says that is smaller. Sizes are compared over
+// the span of at most kSizeWindowKeys dense keys in the middle of the track, which tells the
+// bytes a second of either takes, so that a long track is not encoded whole at each precision.
 constexpr double kEveryKeyWorthTrying = 0.4;  // of the dense keys kept: below, reduction wins
+constexpr size_t kSizeWindowKeys = 2048;
 void keepEveryKeyIfSmaller(const KeySequence& dense, const CheckPoints& checks, const std::vector<double>& grid, double excess, double tolerance,
                            const RotationStorage& storage, Track& result, ResampleReport& report) {
   if (result.keyCount() <= 2 || static_cast<double>(result.keyCount()) < kEveryKeyWorthTrying * static_cast<double>(dense.times.size())) return;
-  Track every = result;
-  every.times = dense.times;
-  every.rotations = dense.values;
-  const bool own_times = every.times != grid;
-  const size_t reduced_bytes = storage.stored_bytes(result, report.storage_precision, result.times != grid);
+  const bool own_times = dense.times != grid;
+  const size_t window = std::min(kSizeWindowKeys, dense.times.size()), first = (dense.times.size() - window) / 2;
+  const double from = dense.times[first], to = dense.times[first + window - 1];
+  const Track every_window = keysBetween(result, dense.times, dense.values, from, to);
+  const size_t reduced_bytes =
+      storage.stored_bytes(keysBetween(result, result.times, result.rotations, from, to), report.storage_precision, result.times != grid);
   for (int precision : storage.precisions) {
     if (precision > report.storage_precision) break;
+    if (storedPlayback(every_window, storage, precision).offset > tolerance) continue;
+    if (storage.stored_bytes(every_window, precision, own_times) >= reduced_bytes) break;  // finer ones are no smaller
+    Track every = emptyLike(result);
+    every.times = dense.times;
+    every.rotations = dense.values;
     const StoredPlayback stored = storedPlayback(every, storage, precision);
     if (stored.offset > tolerance) continue;
-    if (storage.stored_bytes(every, precision, own_times) >= reduced_bytes) break;  // finer ones are no smaller
     const ErrorSums errors = measureStoredPlayback(stored, dense, checks);
     const double max_rad = withExcess(errors.max_rad, excess);
     if (max_rad > tolerance) continue;
@@ -1028,9 +1069,22 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   result.times = std::move(keys.times);
   result.rotations = std::move(keys.values);
   if (storage.precision != 0) report.storage_precision = storage.precision;
-  if (storage.precision != 0 && measuring) errors = measureStoredPlayback(storedPlayback(result, *options.storage, storage.precision), dense, checks);
+  std::optional<double> bound;  // of the stored keys' playback, where it is all that is needed
+  if (storage.precision != 0 && measuring) {
+    const StoredPlayback stored = storedPlayback(result, *options.storage, storage.precision);
+    // Not reported, the error only has to be within the tolerance: the reduction's bound, grown
+    // by the stored keys' offset, says so at the cost of the keys alone, and measuring is left
+    // for where it does not.
+    if (!options.measure && errors && requested.tolerance_rad) {
+      const double grown = withExcess(errors->max_rad, excess) + stored.offset * slerpGrowth(stored.played);
+      if (grown <= *requested.tolerance_rad) bound = grown;
+    }
+    if (!bound) errors = measureStoredPlayback(stored, dense, checks);
+  }
   if (measuring && !errors) errors = measurePlayback(result, dense, checks);
-  if (errors) {
+  if (bound) {
+    report.max_error_rad = *bound;
+  } else if (errors) {
     report.max_error_rad = withExcess(errors->max_rad, excess);
     report.rms_error_rad = errors->points ? std::sqrt(errors->sum_squared / errors->points) : 0;
   }

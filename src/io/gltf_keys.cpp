@@ -98,12 +98,7 @@ std::optional<RotationStorage> rotationStorage(const GltfWriteOptions& options) 
   if (options.compress) {
     RotationStorage storage;
     for (int bits = 8; bits <= 16; ++bits) storage.precisions.push_back(bits);
-    storage.decoded = [](const Quat& unit, int bits) {
-      const double wxyz[4] = {unit.w, unit.x, unit.y, unit.z};
-      double decoded[4];
-      meshoptQuatRoundTrip(wxyz, bits, decoded);
-      return Quat(decoded[0], decoded[1], decoded[2], decoded[3]);
-    };
+    storage.decoded = meshoptQuatRoundTrip;
     storage.stored_bytes = [](const Track& keys, int bits, bool with_times) {
       std::vector<float> xyzw, times;
       xyzw.reserve(4 * keys.rotations.size());
@@ -118,7 +113,13 @@ std::optional<RotationStorage> rotationStorage(const GltfWriteOptions& options) 
     };
     return storage;
   }
-  if (options.quantize_rotations) return RotationStorage{{16}, [](const Quat& unit, int) { return storedAsSnorm16(unit); }, nullptr};
+  if (options.quantize_rotations) {
+    const auto decoded = [](const std::vector<Quat>& units, int, std::vector<Quat>& out) {
+      out.resize(units.size());
+      std::transform(units.begin(), units.end(), out.begin(), storedAsSnorm16);
+    };
+    return RotationStorage{{16}, decoded, nullptr};
+  }
   return std::nullopt;
 }
 

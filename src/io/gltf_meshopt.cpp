@@ -129,12 +129,19 @@ std::vector<int16_t> filterMeshoptQuaternions(const float* xyzw, size_t count, i
   return filtered;
 }
 
-void meshoptQuatRoundTrip(const double* wxyz, int bits, double* decoded_wxyz) {
-  const float xyzw[4] = {static_cast<float>(wxyz[1]), static_cast<float>(wxyz[2]), static_cast<float>(wxyz[3]), static_cast<float>(wxyz[0])};
-  int16_t stored[4];
-  meshopt_encodeFilterQuat(stored, 1, sizeof stored, bits, xyzw);
-  meshopt_decodeFilterQuat(stored, 1, sizeof stored);
-  for (int c = 0; c < 4; ++c) decoded_wxyz[(c + 1) % 4] = std::max(stored[c] / 32767.0, -1.0);
+void meshoptQuatRoundTrip(const std::vector<Quat>& units, int bits, std::vector<Quat>& decoded) {
+  std::vector<float> xyzw(4 * units.size());
+  for (size_t k = 0; k < units.size(); ++k) {
+    const Quat& q = units[k];
+    xyzw[4 * k] = static_cast<float>(q.x), xyzw[4 * k + 1] = static_cast<float>(q.y);
+    xyzw[4 * k + 2] = static_cast<float>(q.z), xyzw[4 * k + 3] = static_cast<float>(q.w);
+  }
+  const std::vector<int16_t> stored = filterMeshoptQuaternions(xyzw.data(), units.size(), bits);
+  std::vector<int16_t> played = stored;
+  meshopt_decodeFilterQuat(played.data(), units.size(), 4 * sizeof(int16_t));
+  decoded.resize(units.size());
+  const auto component = [&](size_t i) { return std::max(played[i] / 32767.0, -1.0); };
+  for (size_t k = 0; k < units.size(); ++k) decoded[k] = Quat(component(4 * k + 3), component(4 * k), component(4 * k + 1), component(4 * k + 2));
 }
 
 std::vector<unsigned char> encodeMeshoptAttributes(const unsigned char* data, size_t count, size_t stride) {

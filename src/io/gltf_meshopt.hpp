@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rotkey/io/shared_bytes.hpp"
+#include "rotkey/quat.hpp"
 #include "rotkey/status.hpp"
 
 namespace rotkey::io {
@@ -42,8 +43,8 @@ std::vector<unsigned char> encodeMeshoptAttributes(const unsigned char* data, si
 // QUATERNION. The bits are stored in each element, so elements of any bits share a view.
 std::vector<int16_t> filterMeshoptQuaternions(const float* xyzw, size_t count, int bits);
 
-// A unit quaternion (w, x, y, z) through meshoptimizer's QUATERNION filter at `bits` (4 to 16)
-// and back, as a player decodes it: what the filter stores of it, exactly.
-void meshoptQuatRoundTrip(const double* wxyz, int bits, double* decoded_wxyz);
+// Unit quaternions through meshoptimizer's QUATERNION filter at `bits` (4 to 16) and back, as a
+// player decodes them: what the filter stores of each, exactly (not normalised).
+void meshoptQuatRoundTrip(const std::vector<Quat>& units, int bits, std::vector<Quat>& decoded);
 
 }  // namespace rotkey::io

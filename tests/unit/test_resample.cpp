@@ -351,9 +351,10 @@ TEST(Resample, NotMeasuredAToleranceKeepsTheSameKeysAndStillSaysWhereItIsNotMet)
 RotationStorage roundingStorage() {
   RotationStorage storage;
   for (int p = 6; p <= 16; ++p) storage.precisions.push_back(p);
-  storage.decoded = [](const Quat& q, int p) {
+  storage.decoded = [](const std::vector<Quat>& units, int p, std::vector<Quat>& out) {
     const auto round = [p](double v) { return std::round(std::ldexp(v, p)) / std::ldexp(1.0, p); };
-    return quatNormalize(Quat(round(q.w), round(q.x), round(q.y), round(q.z)));
+    out.clear();
+    for (const Quat& q : units) out.push_back(Quat(round(q.w), round(q.x), round(q.y), round(q.z)));
   };
   storage.stored_bytes = [](const Track& keys, int p, bool with_times) { return keys.keyCount() * (static_cast<size_t>(p) + (with_times ? 8 : 0)); };
   return storage;
@@ -387,10 +388,10 @@ TEST(Resample, CompactStorageKeepsEveryKeyCoarserWhereThatStoresSmaller) {
             options.storage->stored_bytes(reduced.track, reduced.report.storage_precision, true));
   // Within the tolerance as played: each stored key, decoded, against its own (the curve is
   // the chain of these keys, so between keys the error is at most the larger of its ends').
+  std::vector<Quat> stored;
+  options.storage->decoded(noisy, every.report.storage_precision, stored);
   double worst = 0;
-  for (size_t k = 0; k < times.size(); ++k) {
-    worst = std::max(worst, angularDistance(options.storage->decoded(noisy[k], every.report.storage_precision), noisy[k]));
-  }
+  for (size_t k = 0; k < times.size(); ++k) worst = std::max(worst, angularDistance(quatNormalize(stored[k]), noisy[k]));
   EXPECT_LE(worst, every.report.max_error_rad + 1e-12);
   EXPECT_LE(every.report.max_error_rad, *options.tolerance_rad);
   // A smooth turn reduces to its ends, which no coarser storage of every key beats.
