@@ -100,7 +100,8 @@ add_library(rotkey_io STATIC
   src/io/bvh_tracks.cpp
 )
 target_compile_definitions(rotkey_io PRIVATE ROTKEY_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(rotkey_io PUBLIC rotkey_core PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer)
+find_package(Threads REQUIRED)
+target_link_libraries(rotkey_io PUBLIC rotkey_core PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer Threads::Threads)
 
 # cli: the commands, as a library the tests link; main.cpp parses and dispatches.
 add_library(rotkey_cli STATIC
@@ -120,7 +121,6 @@ add_library(rotkey_cli STATIC
   src/cli/plot.cpp
   src/cli/batch.cpp
 )
-find_package(Threads REQUIRED)
 target_link_libraries(rotkey_cli PUBLIC rotkey_io CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(rotkey src/cli/main.cpp)

@@ -142,11 +142,12 @@ Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* share
   }
   const bool cubic = track.interpolation == Interpolation::kCubicSpline;
   if (shorts && filter_bits > 0) {
-    // Float32 unit keys for meshoptimizer's QUATERNION filter, which the layout applies.
+    // Float32 unit keys through meshoptimizer's QUATERNION filter.
     keys.filter_bits = filter_bits;
-    keys.values.resize(track.keyCount() * 4);
-    float* p = keys.values.data();
+    std::vector<float> xyzw(track.keyCount() * 4);
+    float* p = xyzw.data();
     for (const Quat& q : track.rotations) xyzwFromQuat(q * (1 / quatLength(q)), p), p += 4;
+    keys.shorts = filterMeshoptQuaternions(xyzw.data(), track.keyCount(), filter_bits);
     return keys;
   }
   if (shorts) {

@@ -23,11 +23,10 @@ namespace rotkey::io {
 struct GltfKeys {
   std::shared_ptr<const std::vector<float>> times;
   std::vector<float> values;
-  // Instead of values, for rotations stored as normalised SHORT (quantize_rotations).
+  // Instead of values, for rotations stored as normalised SHORT (quantize_rotations); with
+  // filter_bits, what meshoptimizer's QUATERNION filter makes of them at those bits.
   std::vector<int16_t> shorts;
-  // With compress: rotations go through meshoptimizer's QUATERNION filter at these bits, from
-  // `values` (float32 unit quaternions); 0 for none.
-  int filter_bits = 0;
+  int filter_bits = 0;  // with compress; 0 for none
   // Instead of either: how many bytes of values the layout leaves room for, to be written into
   // the output file later (SharedBytes::reserved).
   size_t reserved_bytes = 0;

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
@@ -7,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <thread>
 #include <unordered_map>
 
 #include "base64.hpp"
@@ -320,7 +322,10 @@ class Writer {
   // With compress, the animation data of each kind (times, rotations through the QUATERNION
   // filter, other values of one stride) goes into one compressed view, the accessors at their
   // offsets in it: a meshopt stream pays a header and a tail of its own and starts its deltas
-  // from zero, which on an asset of many short channels costs more than the keys.
+  // from zero, which on an asset of many short channels costs more than the keys. A kind of
+  // more than kPackedViewBytes takes a view for each such piece (of whole accessors), so that
+  // the pieces are encoded in parallel; the layout does not depend on the number of cores.
+  static constexpr size_t kPackedViewBytes = size_t(4) << 20;
   struct PackedView {
     std::string kind;
     size_t stride = 0;
@@ -330,12 +335,13 @@ class Writer {
   std::vector<PackedView> packed_;
   // An accessor of `count` elements of `stride` bytes at `data`, in the packed view of `kind`.
   size_t addPackedAccessor(const char* kind, const void* data, size_t count, size_t stride, const char* type, bool shorts) {
-    auto it = std::find_if(packed_.begin(), packed_.end(), [&](const PackedView& p) { return p.kind == kind && p.stride == stride; });
-    if (it == packed_.end()) {
+    auto last = std::find_if(packed_.rbegin(), packed_.rend(), [&](const PackedView& p) { return p.kind == kind && p.stride == stride; });
+    if (last == packed_.rend() || last->bytes.size() >= kPackedViewBytes) {
       views_.push_back(json::object());  // packViews fills it
       packed_.push_back({kind, stride, views_.size() - 1, {}});
-      it = packed_.end() - 1;
+      last = packed_.rbegin();
     }
+    PackedView* it = &*last;
     const size_t offset = it->bytes.size();
     const auto* begin = static_cast<const unsigned char*>(data);
     it->bytes.insert(it->bytes.end(), begin, begin + count * stride);
@@ -347,20 +353,32 @@ class Writer {
     accessors_.push_back(accessor);
     return accessors_.size() - 1;
   }
-  // Rotations (x, y, z, w float32, unit) through meshoptimizer's QUATERNION filter at `bits`:
-  // a SHORT normalized accessor whose view holds what the filter decodes to.
-  size_t addFilteredQuatAccessor(const std::vector<float>& xyzw, int bits) {
-    const std::vector<int16_t> filtered = filterMeshoptQuaternions(xyzw.data(), xyzw.size() / 4, bits);
-    return addPackedAccessor(kQuaternionFilter, filtered.data(), xyzw.size() / 4, 4 * sizeof(int16_t), "VEC4", true);
+  // Rotations through meshoptimizer's QUATERNION filter (`filtered`, 4 shorts a key): a SHORT
+  // normalized accessor whose view holds what the filter decodes to.
+  size_t addFilteredQuatAccessor(const std::vector<int16_t>& filtered) {
+    return addPackedAccessor(kQuaternionFilter, filtered.data(), filtered.size() / 4, 4 * sizeof(int16_t), "VEC4", true);
   }
   static constexpr const char* kQuaternionFilter = "QUATERNION";
-  // Compresses each packed view into the binary.
+  // Compresses the packed views, on as many threads as there are cores, into the binary.
   void packViews() {
-    for (PackedView& p : packed_) {
-      const size_t count = p.bytes.size() / p.stride;
-      json compression = {{"byteStride", p.stride}, {"mode", "ATTRIBUTES"}, {"count", count}};
+    std::vector<std::vector<unsigned char>> encoded(packed_.size());
+    std::atomic<size_t> next{0};
+    const auto encode = [&] {
+      for (size_t n = next++; n < packed_.size(); n = next++) {
+        const PackedView& p = packed_[n];
+        encoded[n] = encodeMeshoptAttributes(p.bytes.data(), p.bytes.size() / p.stride, p.stride);
+      }
+    };
+    std::vector<std::thread> workers;
+    const size_t threads = std::min<size_t>(packed_.size(), std::max(1u, std::thread::hardware_concurrency()));
+    for (size_t t = 1; t < threads; ++t) workers.emplace_back(encode);
+    encode();
+    for (std::thread& worker : workers) worker.join();
+    for (size_t n = 0; n < packed_.size(); ++n) {
+      PackedView& p = packed_[n];
+      json compression = {{"byteStride", p.stride}, {"mode", "ATTRIBUTES"}, {"count", p.bytes.size() / p.stride}};
       if (p.kind == kQuaternionFilter) compression["filter"] = kQuaternionFilter;
-      views_[p.view] = compressedView(p.bytes.size(), encodeMeshoptAttributes(p.bytes.data(), count, p.stride), compression);
+      views_[p.view] = compressedView(p.bytes.size(), std::move(encoded[n]), compression);
       p.bytes = std::vector<unsigned char>();
     }
   }
@@ -516,7 +534,7 @@ class Writer {
           output = addFloatAccessor(SharedBytes::reserved(bytes), bytes / (shorts ? 2 : 4), components, type, shorts);
           later_pieces_[track_index] = binary_.lastPiece();
         } else if (shorts && keys.value().filter_bits > 0) {
-          output = addFilteredQuatAccessor(keys.value().values, keys.value().filter_bits);
+          output = addFilteredQuatAccessor(keys.value().shorts);
         } else if (shorts) {
           auto values = std::make_shared<const std::vector<int16_t>>(std::move(keys.value().shorts));
           const auto* bytes = reinterpret_cast<const unsigned char*>(values->data());
