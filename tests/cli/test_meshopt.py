@@ -1,7 +1,10 @@
 """Inputs compressed with EXT_meshopt_compression, as gltfpack writes them: every variant reads;
 what rotkey decodes is what meshoptimizer's own JavaScript decoder (npm meshoptimizer) decodes;
 compression alone changes nothing that plays; and rewriting such an asset keeps its mesh data
-compressed, byte for byte as it decodes, with the extension declared exactly while it is used."""
+compressed, byte for byte as it decodes, with the extension declared exactly while it is used;
+and three.js (GLTFLoader with meshoptimizer's decoder, AnimationMixer) plays what rotkey
+compresses as `rotkey sample` says."""
+import json
 import os
 import shutil
 import subprocess
@@ -9,7 +12,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from gltf_oracle import Asset
+from gltf_oracle import Asset, rotation_angles
 from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, largest_differences, meshopt_decoded, run, validate
 
 DATA = os.path.join(SOURCE_DIR, "tests", "data")
@@ -99,3 +102,36 @@ def test_an_asset_whose_animation_alone_was_compressed_no_longer_declares_the_ex
     assert EXTENSION not in written.doc.get("extensionsUsed", []) and EXTENSION not in written.doc.get("extensionsRequired", [])
     assert len(written.doc["buffers"]) == 1
     assert validate(out)[str(out)]["errors"] == 0
+
+
+THREE_PLAYER = os.path.join(SOURCE_DIR, "tests", "validator", "three_play.mjs")
+
+
+@pytest.mark.parametrize("name", ["Fox", "CMU 01_01"])
+def test_three_js_plays_compressed_output_as_rotkey_sample_says(tmp_path, name):
+    # three.js interpolates the stored quaternions without normalising them between keys (slerp
+    # of non-unit keys as they decode), hence 1e-2 degrees, not rotkey's own 1e-6.
+    if name == "Fox":
+        source = os.path.join(SOURCE_DIR, "tests", "data", "gltf", "bevy", "Fox.glb")
+    else:
+        source = tmp_path / "clip.glb"
+        assert run("convert", os.path.join(SOURCE_DIR, "tests", "data", "bvh", "assimp", "01_01.bvh"), "-o", source, "--scale", "0.01")[0] == 0
+    out = tmp_path / "out.glb"
+    code, _, err = run("resample", source, "-o", out, "--compress", "--tolerance", "0.1")
+    assert code == 0, err
+    assert validate(out)[str(out)]["errors"] == 0
+    doc = Asset(str(out)).doc
+    for a, animation in enumerate(doc["animations"]):
+        ends = [doc["accessors"][s["input"]]["max"][0] for s in animation["samplers"]]
+        times = np.round(np.linspace(0, max(ends) + 0.1, 97), 6)
+        at = ",".join(repr(float(t)) for t in times)
+        played = subprocess.run(["node", THREE_PLAYER, str(out), at], capture_output=True, timeout=300)
+        assert played.returncode == 0, played.stderr.decode()
+        three = json.loads(played.stdout)[animation.get("name") or f"animation_{a}"]
+        options = ["--animation", animation["name"]] if animation.get("name") else []
+        code, sampled, err = run("sample", out, "--at", at, "--json", *options)
+        assert code == 0, err
+        tracks = [t for t in json.loads(sampled)["tracks"] if t["path"] == "rotation"]
+        assert len(tracks) == len(three) > 0
+        worst = max(np.degrees(rotation_angles(np.array(three[t["target"]]), np.array(t["values"]))).max() for t in tracks)
+        assert worst <= 1e-2, (animation.get("name"), worst)
