@@ -104,12 +104,16 @@ def cases(rotkey, work, size):
     # Bézier is not a chain of arcs: its refinement checks several points an interval.
     yield "rotkey bezier tolerance 0.1", [rotkey, "resample", source, "-o", out("rotkey-bezier-tol"), "--fps", "60", "--method", "bezier",
                                           "--tolerance", "0.1"], None
+    # Compressed (EXT_meshopt_compression): the same tolerance held for what a player decodes.
+    yield "rotkey tolerance 0.1 --compress", [rotkey, "resample", source, "-o", out("rotkey-tol-cc"), "--fps", "60", "--tolerance", "0.1",
+                                              "--compress"], None
     # At 60 fps every sample of the 120 Hz input is a key; at 50 fps most fall between keys,
     # where slerp and Bézier have to be evaluated.
     yield "rotkey slerp --fps 50", [rotkey, "resample", source, "-o", out("rotkey-slerp-50"), "--fps", "50", "--method", "slerp"], out("rotkey-slerp-50")
     yield "rotkey bezier --fps 50", [rotkey, "resample", source, "-o", out("rotkey-bezier-50"), "--fps", "50", "--method", "bezier"], None
     if shutil.which("gltfpack"):
         yield "gltfpack -noq -af 60", ["gltfpack", "-i", source, "-o", out("gltfpack"), "-noq", "-af", "60"], out("gltfpack")
+        yield "gltfpack -cc", ["gltfpack", "-i", source, "-o", out("gltfpack-cc"), "-cc"], None
     transform = gltf_transform_command()
     if transform:
         yield "glTF-Transform copy", transform + ["copy", source, out("gltf-transform")], None

@@ -48,6 +48,8 @@ class Asset:
         dtype = np.dtype(DTYPES[component_type]).newbyteorder("<")
         element = dtype.itemsize * components
         stride = stride or view_stride or element
+        if stride == element:  # tightly packed: one read
+            return np.frombuffer(data, dtype=dtype, count=count * components, offset=offset).reshape(count, components)
         out = np.empty((count, components), dtype=dtype)
         for k in range(count):
             out[k] = np.frombuffer(data, dtype=dtype, count=components, offset=offset + k * stride)
