@@ -1,10 +1,11 @@
-// Rotations stored as normalised 16-bit integers (glTF 2.0 §3.11, SHORT normalized): what a
-// player decodes, so that resampling can measure it.
+// Rotations and weights stored as normalised 16-bit integers (glTF 2.0 §3.11, SHORT
+// normalized): what a player decodes, so that resampling can measure it.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "rotkey/quat.hpp"
 
@@ -14,6 +15,10 @@ namespace rotkey {
 inline int16_t snorm16(double v) { return static_cast<int16_t>(std::lround(std::clamp(v, -1.0, 1.0) * 32767.0)); }
 // What a player decodes: max(c / 32767, -1).
 inline double fromSnorm16(int16_t c) { return std::max(c / 32767.0, -1.0); }
+// Whether every value lies in [-1, 1], which normalised integers hold (morph weights may not).
+inline bool fitsSnorm16(const std::vector<double>& values) {
+  return std::all_of(values.begin(), values.end(), [](double v) { return v >= -1.0 && v <= 1.0; });
+}
 
 // A unit quaternion as a player decodes it once stored in SHORT: not quite unit. Storing the
 // result again gives the same integers.

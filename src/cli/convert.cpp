@@ -32,7 +32,7 @@ void setupConvert(CLI::App& app, ConvertOptions& options) {
       ->check(positiveNumber());
   convert->add_option("--into", options.into, "Write the tracks into a copy of this .gltf/.glb, matching targets to node names");
   convert->add_flag("--embed", options.embed, "For .gltf output: buffers as data: URIs instead of a .bin file");
-  convert->add_flag("--quantize", options.quantize, "glTF output: rotations as normalised 16-bit integers (at most 0.007 deg off each key)");
+  convert->add_flag("--quantize", options.quantize, "glTF output: rotations (and weights in [-1, 1]) as normalised 16-bit integers (at most 0.007 deg off each key)");
   convert->add_flag("--compress", options.compress, "glTF output: animation data compressed with EXT_meshopt_compression (implies --quantize)");
   convert->add_option("--scale", options.scale, "BVH input: multiply lengths by this (BVH has no units; 0.01 turns centimetres into metres; default 1)")
       ->check(positiveNumber());

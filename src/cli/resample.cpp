@@ -295,7 +295,7 @@ void setupResample(CLI::App& app, ResampleArguments& options) {
       ->check(CLI::PositiveNumber);
   resample->add_flag("--embed", options.embed, "For .gltf output: buffers as data: URIs instead of a .bin file");
   resample->add_flag("--quantize", options.quantize,
-                     "glTF output: rotations as normalised 16-bit integers; --tolerance and the report include the rounding");
+                     "glTF output: rotations (and weights in [-1, 1]) as normalised 16-bit integers; --tolerance and the report include the rounding");
   resample->add_flag("--compress", options.compress, "glTF output: animation data compressed with EXT_meshopt_compression (implies --quantize)");
   resample->add_option("--scale", options.scale, "BVH input: multiply lengths by this (BVH has no units; 0.01 turns centimetres into metres; default 1)")
       ->check(positiveNumber());

@@ -16,6 +16,7 @@
 #include "rotkey/refine.hpp"
 #include "rotkey/value_error.hpp"
 #include "rotkey/slerp_chain.hpp"
+#include "rotkey/snorm16.hpp"
 
 namespace rotkey {
 namespace {
@@ -484,11 +485,13 @@ ResampledTrack resampleValues(const Track& track, const std::vector<double>& gri
       const bool ordered = (k == 0 || intended.times[k - 1] < grid[g]) && (k + 1 == intended.times.size() || grid[g] < intended.times[k + 1]);
       if (ordered) intended.times[k] = grid[g];
     }
-    // glTF stores the values as float32: what a player shows is the rounded value.
+    // glTF stores the values as float32: what a player shows is the rounded value; compact
+    // storage keeps weights in [-1, 1] as normalised SHORT (io::storesShorts).
     Track played;
     if (options.float32_times) {
       played = t;
-      for (double& v : played.values) v = static_cast<float>(v);
+      const bool shorts = options.storage && t.path == Path::kWeights && t.interpolation != Interpolation::kCubicSpline && fitsSnorm16(t.values);
+      for (double& v : played.values) v = shorts ? fromSnorm16(snorm16(v)) : static_cast<double>(static_cast<float>(v));
     }
     const DistanceError error = valueDistance(options.float32_times ? played : t, intended);
     out.report.max_distance = error.max;

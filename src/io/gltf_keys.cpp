@@ -124,7 +124,10 @@ std::optional<RotationStorage> rotationStorage(const GltfWriteOptions& options) 
 }
 
 bool storesShorts(const Track& track, const GltfWriteOptions& options) {
-  return options.quantize_rotations && track.path == Path::kRotation && track.interpolation != Interpolation::kCubicSpline;
+  if (!options.quantize_rotations || track.interpolation == Interpolation::kCubicSpline) return false;
+  // Weights only where every value is in [-1, 1], which a normalised integer holds: their
+  // values decide (a track without them is written as float32).
+  return track.path == Path::kRotation || (track.path == Path::kWeights && !track.values.empty() && fitsSnorm16(track.values));
 }
 
 Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared, bool shorts, int filter_bits) {
@@ -148,6 +151,11 @@ Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* share
     float* p = xyzw.data();
     for (const Quat& q : track.rotations) xyzwFromQuat(q * (1 / quatLength(q)), p), p += 4;
     keys.shorts = filterMeshoptQuaternions(xyzw.data(), track.keyCount(), filter_bits);
+    return keys;
+  }
+  if (shorts && track.path == Path::kWeights) {
+    keys.shorts.reserve(track.values.size());
+    for (double v : track.values) keys.shorts.push_back(snorm16(v));
     return keys;
   }
   if (shorts) {

@@ -30,6 +30,7 @@ struct GltfKeys {
   // Instead of either: how many bytes of values the layout leaves room for, to be written into
   // the output file later (SharedBytes::reserved).
   size_t reserved_bytes = 0;
+  bool reserved_shorts = false;  // those bytes are normalised SHORT
   // hashGltfTimes(*times), where the encoder made the times (and had them in cache); else 0.
   uint64_t times_hash = 0;
 
@@ -38,7 +39,8 @@ struct GltfKeys {
   const void* valueData() const { return shorts.empty() ? static_cast<const void*>(values.data()) : shorts.data(); }
 };
 
-// Whether the writer stores `track`'s values as normalised SHORT under `options`.
+// Whether the writer stores `track`'s values as normalised SHORT under `options`: rotations but
+// CUBICSPLINE's, and weights whose values are all in [-1, 1].
 bool storesShorts(const Track& track, const GltfWriteOptions& options);
 
 // Encodes one track; `shared`: times to take instead of the track's own when they are the same.

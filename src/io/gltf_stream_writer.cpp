@@ -36,7 +36,8 @@ std::optional<Plan> planLayout(const Clip& shapes, const std::vector<std::shared
   std::vector<GltfKeys> keys(shapes.tracks.size());
   for (size_t n = 0; n < shapes.tracks.size(); ++n) {
     keys[n].times = times[n];
-    const size_t number_bytes = storesShorts(shapes.tracks[n], options) ? sizeof(int16_t) : sizeof(float);
+    keys[n].reserved_shorts = storesShorts(shapes.tracks[n], options);
+    const size_t number_bytes = keys[n].reserved_shorts ? sizeof(int16_t) : sizeof(float);
     keys[n].reserved_bytes = times[n]->size() * static_cast<size_t>(shapes.tracks[n].valueWidth()) * number_bytes;
   }
   Plan plan;
@@ -229,6 +230,7 @@ class GltfStreamWriter::Ahead {
       later[n].times = keys_[n].times;
       later[n].times_hash = keys_[n].times_hash;
       later[n].reserved_bytes = written_[n].bytes;
+      later[n].reserved_shorts = written_[n].shorts;
     }
     return later;
   }

@@ -333,8 +333,10 @@ class Writer {
     std::vector<unsigned char> bytes;
   };
   std::vector<PackedView> packed_;
-  // An accessor of `count` elements of `stride` bytes at `data`, in the packed view of `kind`.
-  size_t addPackedAccessor(const char* kind, const void* data, size_t count, size_t stride, const char* type, bool shorts) {
+  // An accessor of `count` elements of `element` bytes at `data`, in the packed view of `kind`,
+  // which meshopt codes `stride` bytes at a time (a multiple of 4: weights' shorts go in pairs).
+  size_t addPackedAccessor(const char* kind, const void* data, size_t count, size_t element, const char* type, bool shorts) {
+    const size_t stride = (element + 3) & ~size_t(3);
     auto last = std::find_if(packed_.rbegin(), packed_.rend(), [&](const PackedView& p) { return p.kind == kind && p.stride == stride; });
     if (last == packed_.rend() || last->bytes.size() >= kPackedViewBytes) {
       views_.push_back(json::object());  // packViews fills it
@@ -344,7 +346,7 @@ class Writer {
     PackedView* it = &*last;
     const size_t offset = it->bytes.size();
     const auto* begin = static_cast<const unsigned char*>(data);
-    it->bytes.insert(it->bytes.end(), begin, begin + count * stride);
+    it->bytes.insert(it->bytes.end(), begin, begin + count * element);
     json accessor = {{"bufferView", it->view}, {"byteOffset", offset}, {"componentType", shorts ? kShort : kFloat}};
     if (shorts) accessor["normalized"] = true;
     accessor["count"] = count;
@@ -371,6 +373,7 @@ class Writer {
     };
     std::vector<std::thread> workers;
     const size_t threads = std::min<size_t>(packed_.size(), std::max(1u, std::thread::hardware_concurrency()));
+    for (PackedView& p : packed_) p.bytes.resize((p.bytes.size() + p.stride - 1) / p.stride * p.stride, 0);
     for (size_t t = 1; t < threads; ++t) workers.emplace_back(encode);
     encode();
     for (std::thread& worker : workers) worker.join();
@@ -450,13 +453,13 @@ class Writer {
   }
 
   // An accessor over `numbers` float32 numbers (or with `shorts`, normalised SHORT) that are
-  // `piece`, appended to the binary.
-  // `kind`: which packed view takes them when compressed.
+  // `piece`, appended to the binary. `kind`: which packed view takes float32 numbers when
+  // compressed (shorts have one of their own, which keeps every float 4-byte aligned).
   size_t addFloatAccessor(SharedBytes piece, size_t numbers, int components, const char* type, bool shorts = false, const char* kind = "values") {
     const size_t stride = static_cast<size_t>(components) * (shorts ? sizeof(int16_t) : sizeof(float));
     if (options_.compress) {
       assert(!piece.isReserved() && "a compressed output is laid out after the channels");
-      return addPackedAccessor(kind, piece.data(), numbers / components, stride, type, shorts);
+      return addPackedAccessor(shorts ? "shorts" : kind, piece.data(), numbers / components, stride, type, shorts);
     }
     return addAccessor(binary_.addView(std::move(piece)), numbers / components, type, shorts);
   }
@@ -526,7 +529,7 @@ class Writer {
         const int components = track->path == Path::kRotation ? 4 : (track->path == Path::kWeights ? 1 : 3);
         const size_t track_index = static_cast<size_t>(track - clip_.tracks.data());
         size_t output = 0;
-        const bool shorts = storesShorts(*track, options_);
+        const bool shorts = keys.value().reserved_bytes > 0 ? keys.value().reserved_shorts : !keys.value().shorts.empty();
         if (keys.value().reserved_bytes > 0) {
           // Its binary is a file of its own (or the GLB's tail), written as pieces, not embedded.
           assert(binaryIsAFile());

@@ -9,7 +9,7 @@ import os
 import numpy as np
 import pytest
 
-from gltf_oracle import Asset
+from gltf_oracle import Asset, sample_many
 from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, largest_differences, meshopt_decoded, played_errors, run, validate
 
 DATA = os.path.join(SOURCE_DIR, "tests", "data")
@@ -179,3 +179,40 @@ def test_a_channel_that_holds_still_keeps_its_two_ends(tmp_path, storage):
     assert len(by_path["scale"]["times"]) == 91 and len(by_path["rotation"]["times"]) == 91
     keys = {c["path"]: c["keys_out"] for c in json.load(open(report))["channels"]}
     assert keys == {"rotation": 91, "translation": 2, "scale": 91}
+
+
+MORPH_CUBE = os.path.join(DATA, "gltf", "khronos-sample-models-2018", "AnimatedMorphCube", "glTF-Binary", "AnimatedMorphCube.glb")
+
+
+@pytest.mark.parametrize("storage", ["--quantize", "--compress"])
+def test_weights_in_the_unit_range_are_stored_as_shorts_and_reported(tmp_path, storage):
+    # In place, the weights keep every key: all their error is the rounding to 1/32767.
+    out, report = tmp_path / "out.glb", tmp_path / "report.json"
+    code, _, err = run("resample", MORPH_CUBE, "-o", out, "--tolerance", "0.1", storage, "--report", report)
+    assert code == 0, err
+    assert validate(out)[str(out)]["errors"] == 0
+    played = Asset(str(decoded(out, tmp_path) if storage == "--compress" else out))
+    [output] = [played.doc["accessors"][a["samplers"][c["sampler"]]["output"]] for a in played.doc["animations"] for c in a["channels"]]
+    assert output["componentType"] == 5122 and output["normalized"]
+    [reported] = [c["max_distance"] for c in json.load(open(report))["channels"]]
+    # A distance over the cube's two weights: each rounded by at most 0.5/32767.
+    assert 0 < reported <= np.sqrt(2) * 0.5 / 32767 * (1 + 1e-9)
+    [mine], [theirs] = played.channels(), Asset(MORPH_CUBE).channels()
+    ts = np.unique(np.concatenate([np.linspace(0, theirs["times"][-1], 1000), theirs["times"]]))
+    worst = np.abs(sample_many(mine, ts) - sample_many(theirs, ts)).max()
+    assert worst <= reported + 1e-9
+
+
+def test_weights_beyond_the_unit_range_stay_float(tmp_path):
+    clip = tmp_path / "clip.json"
+    clip.write_text(json.dumps({"version": 1, "tracks": [
+        {"target": "AnimatedMorphCube", "path": "weights", "times": [0, 1, 2], "values": [[0, 0], [1.5, 0.5], [0, 1]]}]}))
+    out = tmp_path / "out.glb"
+    code, _, err = run("convert", clip, "-o", out, "--into", MORPH_CUBE, "--compress")
+    assert code == 0, err
+    assert validate(out)[str(out)]["errors"] == 0
+    played = Asset(str(decoded(out, tmp_path)))
+    outputs = [played.doc["accessors"][a["samplers"][c["sampler"]]["output"]] for a in played.doc["animations"] for c in a["channels"]]
+    [mine] = [c for c in played.channels() if len(c["times"]) == 3]
+    assert np.array_equal(mine["values"].reshape(-1), [0, 0, 1.5, 0.5, 0, 1])
+    assert [o["componentType"] for o in outputs if o["count"] == 6] == [5126]
