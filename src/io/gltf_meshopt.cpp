@@ -38,6 +38,13 @@ Status decodeView(const json& ext, const unsigned char* source, size_t source_si
     if (filter != "NONE" && filter != "OCTAHEDRAL" && filter != "QUATERNION" && filter != "EXPONENTIAL") {
       return invalidInput(where, "unknown filter " + filter);
     }
+    // A vertex stream begins with 0xA0 and its codec version: gltfpack 1.x writes version 1 for
+    // KHR_meshopt_compression and -cz, which meshoptimizer 0.18 does not know.
+    if (source_size > 0 && (source[0] & 0xF0) == 0xA0 && (source[0] & 0x0F) > 0) {
+      return invalidInput(where, "the data is in version " + std::to_string(source[0] & 0x0F) +
+                                     " of meshoptimizer's vertex codec; this rotkey decodes version 0 (meshoptimizer 0.18, Debian 12's): "
+                                     "write it with gltfpack -cc and EXT_meshopt_compression");
+    }
     failed = meshopt_decodeVertexBuffer(out, count, stride, source, source_size);
     if (failed == 0 && filter == "OCTAHEDRAL") meshopt_decodeFilterOct(out, count, stride);
     if (failed == 0 && filter == "QUATERNION") meshopt_decodeFilterQuat(out, count, stride);

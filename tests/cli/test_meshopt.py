@@ -23,15 +23,20 @@ ASSETS = {
 EXTENSION = "EXT_meshopt_compression"
 
 
-def gltfpack(source, output, *flags):
-    assert shutil.which("gltfpack"), "gltfpack is a test referee: scripts/install-deps.sh --test installs it"
-    result = subprocess.run(["gltfpack", "-i", str(source), "-o", str(output), *flags], capture_output=True, timeout=300)
+GLTFPACK_1_3 = ["node", os.path.join(SOURCE_DIR, "tests", "validator", "node_modules", "gltfpack", "cli.js")]
+
+
+def gltfpack(source, output, *flags, tool=("gltfpack",)):
+    """Debian's gltfpack 0.18, or with tool=GLTFPACK_1_3 npm's 1.3 (both installed by install-deps --test)."""
+    assert shutil.which(tool[0]), "gltfpack is a test referee: scripts/install-deps.sh --test installs it"
+    result = subprocess.run([*tool, "-i", str(source), "-o", str(output), *flags], capture_output=True, timeout=300)
     assert result.returncode == 0, result.stderr.decode()
     return output
 
 
 def compressed_views(asset):
-    return [n for n, view in enumerate(asset.doc.get("bufferViews", [])) if EXTENSION in view.get("extensions", {})]
+    return [n for n, view in enumerate(asset.doc.get("bufferViews", []))
+            if any(name in view.get("extensions", {}) for name in (EXTENSION, "KHR_meshopt_compression"))]
 
 
 def mesh_accessors(asset):
@@ -48,13 +53,28 @@ def mesh_accessors(asset):
 
 
 @pytest.mark.parametrize("name", sorted(ASSETS))
-@pytest.mark.parametrize("flags", [["-cc"], ["-cc", "-kn", "-km"], ["-c"], ["-c", "-noq"]], ids=" ".join)
+@pytest.mark.parametrize("flags", [["-cc"], ["-cc", "-kn", "-km"], ["-c"], ["-c", "-noq"], ["1.3", "-cc", "-af", "0"], ["1.3", "-c", "-kn", "-km"]],
+                         ids=" ".join)
 def test_what_rotkey_decodes_is_what_meshoptimizers_decoder_decodes(tmp_path, name, flags):
-    packed = gltfpack(ASSETS[name], tmp_path / "packed.glb", *flags)
+    tool = GLTFPACK_1_3 if flags[0] == "1.3" else ("gltfpack",)
+    packed = gltfpack(ASSETS[name], tmp_path / "packed.glb", *[f for f in flags if f != "1.3"], tool=tool)
     assert compressed_views(Asset(str(packed)))
     code, out, err = run("inspect", packed)
     assert code == 0, err
     assert all(d == 0 for d in largest_differences(packed, meshopt_decoded(packed, tmp_path / "decoded.gltf")))
+
+
+@pytest.mark.parametrize("flags", [["-cc", "-ce", "khr"], ["-cz"]], ids=" ".join)
+def test_a_stream_in_a_newer_codec_version_is_refused_saying_what_reads(tmp_path, flags):
+    # gltfpack 1.3 writes version 1 of meshoptimizer's vertex codec for KHR_meshopt_compression
+    # and -cz; Debian 12's meshoptimizer (0.18) decodes version 0 only.
+    packed = gltfpack(ASSETS["Fox"], tmp_path / "packed.glb", *flags, tool=GLTFPACK_1_3)
+    before = sorted(os.listdir(tmp_path))
+    for command in (["inspect", packed], ["convert", packed, "-o", tmp_path / "out.glb"]):
+        code, _, err = run(*command)
+        assert code == 2, err
+        assert "_meshopt_compression: the data is in version 1 of meshoptimizer's vertex codec" in err and "gltfpack -cc" in err, err
+    assert sorted(os.listdir(tmp_path)) == before
 
 
 @pytest.mark.parametrize("name", sorted(ASSETS))
