@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include "rotkey/chain_check_points.hpp"
@@ -849,6 +850,7 @@ ErrorSums measurePlayback(const Track& result, const KeySequence& dense, const C
 struct StoragePlan {
   int precision = 0;  // 0: float32
   double allowance_rad = 0;
+  std::map<int, double> sampled_offsets;  // of the sampled keys, at each precision tried
 };
 
 StoragePlan planStorage(const ResampleOptions& options, const std::vector<Quat>& keys) {
@@ -858,18 +860,23 @@ StoragePlan planStorage(const ResampleOptions& options, const std::vector<Quat>&
   const size_t step = std::max<size_t>(1, keys.size() / 256);
   std::vector<Quat> sample, decoded;
   for (size_t k = 0; k < keys.size(); k += step) sample.push_back(quatNormalize(keys[k]));
+  StoragePlan plan;
   const auto allowance = [&](int precision) {
     storage.decoded(sample, precision, decoded);
     double worst = 0;
     for (size_t k = 0; k < sample.size(); ++k) worst = std::max(worst, angularDistance(quatNormalize(decoded[k]), sample[k]));
+    plan.sampled_offsets[precision] = worst;
     return 1.5 * worst;
   };
-  if (!options.tolerance_rad) return {storage.precisions.back(), allowance(storage.precisions.back())};
-  for (int precision : storage.precisions) {
-    const double a = allowance(precision);
-    if (a <= 0.25 * *options.tolerance_rad || precision == storage.precisions.back()) return {precision, a};
+  for (size_t p = 0; options.tolerance_rad && p + 1 < storage.precisions.size(); ++p) {
+    const double a = allowance(storage.precisions[p]);
+    if (a > 0.25 * *options.tolerance_rad) continue;
+    plan.precision = storage.precisions[p], plan.allowance_rad = a;
+    return plan;
   }
-  return {};
+  plan.precision = storage.precisions.back();  // the finest
+  plan.allowance_rad = allowance(plan.precision);
+  return plan;
 }
 
 // What a player shows of `keys` stored at `precision`: decoded and normalised, and how far the
@@ -974,8 +981,10 @@ Track keysBetween(const Track& shape, const std::vector<double>& times, const st
 // bytes a second of either takes, so that a long track is not encoded whole at each precision.
 constexpr double kEveryKeyWorthTrying = 0.4;  // of the dense keys kept: below, reduction wins
 constexpr size_t kSizeWindowKeys = 2048;
+// `sampled_offsets`: StoragePlan's; a precision whose sampled keys are off by more than the
+// tolerance is not tried (the storage's error hardly depends on the key).
 void keepEveryKeyIfSmaller(const KeySequence& dense, const CheckPoints& checks, const std::vector<double>& grid, double excess, double tolerance,
-                           const RotationStorage& storage, Track& result, ResampleReport& report) {
+                           const RotationStorage& storage, const std::map<int, double>& sampled_offsets, Track& result, ResampleReport& report) {
   if (result.keyCount() <= 2 || static_cast<double>(result.keyCount()) < kEveryKeyWorthTrying * static_cast<double>(dense.times.size())) return;
   const bool own_times = dense.times != grid;
   const size_t window = std::min(kSizeWindowKeys, dense.times.size()), first = (dense.times.size() - window) / 2;
@@ -985,6 +994,7 @@ void keepEveryKeyIfSmaller(const KeySequence& dense, const CheckPoints& checks, 
       storage.stored_bytes(keysBetween(result, result.times, result.rotations, from, to), report.storage_precision, result.times != grid);
   for (int precision : storage.precisions) {
     if (precision > report.storage_precision) break;
+    if (auto it = sampled_offsets.find(precision); it != sampled_offsets.end() && it->second > tolerance) continue;
     if (storedPlayback(every_window, storage, precision).offset > tolerance) continue;
     if (storage.stored_bytes(every_window, precision, own_times) >= reduced_bytes) break;  // finer ones are no smaller
     Track every = emptyLike(result);
@@ -1092,7 +1102,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
     report.rms_error_rad = errors->points ? std::sqrt(errors->sum_squared / errors->points) : 0;
   }
   if (requested.tolerance_rad && storage.precision != 0 && options.storage->stored_bytes) {
-    keepEveryKeyIfSmaller(dense, checks, grid, excess, *requested.tolerance_rad, *options.storage, result, report);
+    keepEveryKeyIfSmaller(dense, checks, grid, excess, *requested.tolerance_rad, *options.storage, storage.sampled_offsets, result, report);
   }
   if (requested.tolerance_rad && report.max_error_rad > *requested.tolerance_rad) report.unmet_error_rad = report.max_error_rad;
   if (!options.measure) report.max_error_rad = report.rms_error_rad = 0;  // only the warning asked
