@@ -238,6 +238,11 @@ MESHOPT_WHERE = "bufferViews[1].extensions.EXT_meshopt_compression: "
 corrupt = bytearray(MESHOPT_BINARY)
 corrupt[12] = 0x00  # the codec's header byte
 emit("glb/meshopt_corrupt_stream.glb", glb(meshopt_asset(), bytes(corrupt)), MESHOPT_GLB, MESHOPT_WHERE + "the compressed data does not decode (meshoptimizer error -1)")
+newer = bytearray(MESHOPT_BINARY)
+newer[12] = 0xA1  # version 1 of the vertex codec, as gltfpack 1.x writes for KHR_meshopt_compression
+emit("glb/meshopt_codec_version_1.glb", glb(meshopt_asset(), bytes(newer)), MESHOPT_GLB,
+     MESHOPT_WHERE + "the data is in version 1 of meshoptimizer's vertex codec; this rotkey decodes version 0 (meshoptimizer 0.18, Debian 12's): "
+     "write it with gltfpack -cc and EXT_meshopt_compression")
 emit("glb/meshopt_truncated_stream.glb", glb(meshopt_asset(byteLength=30), MESHOPT_BINARY), MESHOPT_GLB, MESHOPT_WHERE + "the compressed data does not decode (meshoptimizer error -2)")
 emit("glb/meshopt_filter_for_indices.glb", glb(meshopt_asset(mode="TRIANGLES"), MESHOPT_BINARY), MESHOPT_GLB, MESHOPT_WHERE + "filter QUATERNION is only for mode ATTRIBUTES")
 emit("glb/meshopt_filter_stride.glb", glb(meshopt_asset(byteStride=12, count=2), MESHOPT_BINARY), MESHOPT_GLB, MESHOPT_WHERE + "filter QUATERNION does not allow byteStride 12")
