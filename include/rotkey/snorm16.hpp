@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rotkey/quat.hpp"
+#include "rotkey/track.hpp"
 
 namespace rotkey {
 
@@ -18,6 +19,11 @@ inline double fromSnorm16(int16_t c) { return std::max(c / 32767.0, -1.0); }
 // Whether every value lies in [-1, 1], which normalised integers hold (morph weights may not).
 inline bool fitsSnorm16(const std::vector<double>& values) {
   return std::all_of(values.begin(), values.end(), [](double v) { return v >= -1.0 && v <= 1.0; });
+}
+// Whether compact storage keeps a track's weights as normalised SHORT: linear or step weights
+// whose values all fit (io::storesShorts writes them so, resampling measures them so).
+inline bool weightsFitSnorm16(const Track& t) {
+  return t.path == Path::kWeights && t.interpolation != Interpolation::kCubicSpline && !t.values.empty() && fitsSnorm16(t.values);
 }
 
 // A unit quaternion as a player decodes it once stored in SHORT: not quite unit. Storing the

@@ -487,11 +487,11 @@ ResampledTrack resampleValues(const Track& track, const std::vector<double>& gri
       if (ordered) intended.times[k] = grid[g];
     }
     // glTF stores the values as float32: what a player shows is the rounded value; compact
-    // storage keeps weights in [-1, 1] as normalised SHORT (io::storesShorts).
+    // storage keeps weights in [-1, 1] as normalised SHORT.
     Track played;
     if (options.float32_times) {
       played = t;
-      const bool shorts = options.storage && t.path == Path::kWeights && t.interpolation != Interpolation::kCubicSpline && fitsSnorm16(t.values);
+      const bool shorts = options.storage && weightsFitSnorm16(t);
       for (double& v : played.values) v = shorts ? fromSnorm16(snorm16(v)) : static_cast<double>(static_cast<float>(v));
     }
     const DistanceError error = valueDistance(options.float32_times ? played : t, intended);

@@ -100,12 +100,10 @@ std::optional<RotationStorage> rotationStorage(const GltfWriteOptions& options) 
     for (int bits = 8; bits <= 16; ++bits) storage.precisions.push_back(bits);
     storage.decoded = meshoptQuatRoundTrip;
     storage.stored_bytes = [](const Track& keys, int bits, bool with_times) {
-      std::vector<float> xyzw, times;
-      xyzw.reserve(4 * keys.rotations.size());
-      for (const Quat& q : keys.rotations) xyzw.insert(xyzw.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
-      const std::vector<int16_t> filtered = filterMeshoptQuaternions(xyzw.data(), keys.rotations.size(), bits);
+      const std::vector<int16_t> filtered = filterMeshoptQuaternions(xyzwFloats(keys.rotations).data(), keys.rotations.size(), bits);
       size_t bytes = encodeMeshoptAttributes(reinterpret_cast<const unsigned char*>(filtered.data()), keys.rotations.size(), 4 * sizeof(int16_t)).size();
       if (with_times) {
+        std::vector<float> times;
         for (double t : keys.times) times.push_back(static_cast<float>(t));
         bytes += encodeMeshoptAttributes(reinterpret_cast<const unsigned char*>(times.data()), times.size(), sizeof(float)).size();
       }
@@ -124,10 +122,9 @@ std::optional<RotationStorage> rotationStorage(const GltfWriteOptions& options) 
 }
 
 bool storesShorts(const Track& track, const GltfWriteOptions& options) {
-  if (!options.quantize_rotations || track.interpolation == Interpolation::kCubicSpline) return false;
-  // Weights only where every value is in [-1, 1], which a normalised integer holds: their
-  // values decide (a track without them is written as float32).
-  return track.path == Path::kRotation || (track.path == Path::kWeights && !track.values.empty() && fitsSnorm16(track.values));
+  if (!options.quantize_rotations) return false;
+  // Weights only where their values fit: a track without them is written as float32.
+  return (track.path == Path::kRotation && track.interpolation != Interpolation::kCubicSpline) || weightsFitSnorm16(track);
 }
 
 Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* shared, bool shorts, int filter_bits) {

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 
+#include "rotkey/io/xyzw.hpp"
+#include "rotkey/snorm16.hpp"
+
 namespace rotkey::io {
 namespace {
 
@@ -136,19 +139,20 @@ std::vector<int16_t> filterMeshoptQuaternions(const float* xyzw, size_t count, i
   return filtered;
 }
 
+std::vector<float> xyzwFloats(const std::vector<Quat>& keys) {
+  std::vector<float> xyzw(4 * keys.size());
+  for (size_t k = 0; k < keys.size(); ++k) xyzwFromQuat(keys[k], &xyzw[4 * k]);
+  return xyzw;
+}
+
 void meshoptQuatRoundTrip(const std::vector<Quat>& units, int bits, std::vector<Quat>& decoded) {
-  std::vector<float> xyzw(4 * units.size());
-  for (size_t k = 0; k < units.size(); ++k) {
-    const Quat& q = units[k];
-    xyzw[4 * k] = static_cast<float>(q.x), xyzw[4 * k + 1] = static_cast<float>(q.y);
-    xyzw[4 * k + 2] = static_cast<float>(q.z), xyzw[4 * k + 3] = static_cast<float>(q.w);
-  }
-  const std::vector<int16_t> stored = filterMeshoptQuaternions(xyzw.data(), units.size(), bits);
-  std::vector<int16_t> played = stored;
+  std::vector<int16_t> played = filterMeshoptQuaternions(xyzwFloats(units).data(), units.size(), bits);
   meshopt_decodeFilterQuat(played.data(), units.size(), 4 * sizeof(int16_t));
   decoded.resize(units.size());
-  const auto component = [&](size_t i) { return std::max(played[i] / 32767.0, -1.0); };
-  for (size_t k = 0; k < units.size(); ++k) decoded[k] = Quat(component(4 * k + 3), component(4 * k), component(4 * k + 1), component(4 * k + 2));
+  for (size_t k = 0; k < units.size(); ++k) {
+    const int16_t* c = &played[4 * k];
+    decoded[k] = Quat(fromSnorm16(c[3]), fromSnorm16(c[0]), fromSnorm16(c[1]), fromSnorm16(c[2]));
+  }
 }
 
 std::vector<unsigned char> encodeMeshoptAttributes(const unsigned char* data, size_t count, size_t stride) {

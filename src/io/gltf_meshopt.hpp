@@ -38,6 +38,9 @@ Status decodeMeshoptFallbacks(const nlohmann::ordered_json& document, const std:
 // codec (version 0, which every decoder reads), for a view in ATTRIBUTES mode.
 std::vector<unsigned char> encodeMeshoptAttributes(const unsigned char* data, size_t count, size_t stride);
 
+// Quaternions as float32 x, y, z, w, four numbers a key, as the filter takes them.
+std::vector<float> xyzwFloats(const std::vector<Quat>& keys);
+
 // `count` unit quaternions (x, y, z, w float32) through the QUATERNION filter at `bits`: 4 shorts
 // each, for the vertex codec (encodeMeshoptAttributes, stride 8) of a view whose filter is
 // QUATERNION. The bits are stored in each element, so elements of any bits share a view.

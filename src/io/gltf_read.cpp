@@ -601,6 +601,15 @@ std::pair<const json*, std::string> deferredSampler(const GltfAsset& asset, cons
   return {&animation["samplers"][s], "animations[" + std::to_string(track.source_animation) + "].samplers[" + std::to_string(s) + "]"};
 }
 
+// The times of `sampler`'s input, into `track`.
+Status readSamplerTimes(const GltfAsset& asset, const json& sampler, const std::string& where, Track& track) {
+  Result<AccessorValues> times = readAccessor(asset.document, asset.buffers, sampler["input"], where + ".input", "SCALAR", {kFloat});
+  if (!times.ok()) return times.status();
+  Status read = AnimationReader::readTimes(times.value(), where, track);
+  times.value().dropPages();
+  return read;
+}
+
 }  // namespace
 
 size_t deferredInputAccessor(const GltfAsset& asset, const Track& track) {
@@ -609,17 +618,13 @@ size_t deferredInputAccessor(const GltfAsset& asset, const Track& track) {
 
 Status readDeferredTimes(const GltfAsset& asset, Track& track) {
   const auto [sampler, where] = deferredSampler(asset, track);
-  Result<AccessorValues> times = readAccessor(asset.document, asset.buffers, (*sampler)["input"], where + ".input", "SCALAR", {kFloat});
-  if (!times.ok()) return times.status();
-  Status read = AnimationReader::readTimes(times.value(), where, track);
-  times.value().dropPages();
-  return read;
+  return readSamplerTimes(asset, *sampler, where, track);
 }
 
 Status readDeferredKeys(const GltfAsset& asset, Track& track, std::optional<SignReport>* continuous_signs) {
-  if (Status read = readDeferredTimes(asset, track); !read.ok()) return read;
   const auto [sampler_pointer, where] = deferredSampler(asset, track);
   const json& sampler = *sampler_pointer;
+  if (Status read = readSamplerTimes(asset, sampler, where, track); !read.ok()) return read;
   Clip unused_clip;
   std::vector<GltfAsset::PassThrough> unused_pass_through;
   AnimationReader reader(asset, unused_clip, unused_pass_through, false);
