@@ -18,6 +18,8 @@ def commands(source, out_folder):
     yield ["convert", source, "-o", out_folder / "out.json"]
     yield ["resample", source, "-o", out_folder / "out.glb", "--fps", "30"]
     yield ["resample", source, "-o", out_folder / "out.json", "--fps", "30", "--threads", "1"]
+    # In place: each channel's times are read before the workers start, with the same messages.
+    yield ["resample", source, "-o", out_folder / "out.glb", "--tolerance", "0.5"]
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c["file"] for c in CASES])
