@@ -96,6 +96,7 @@ add_library(rotkey_io STATIC
   src/io/gltf_stream_writer.cpp
   src/io/gltf_write.cpp
   src/io/gltf_external_files.cpp
+  src/io/gltf_hierarchy.cpp
   src/io/bvh_read.cpp
   src/io/bvh_tracks.cpp
 )

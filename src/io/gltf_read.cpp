@@ -13,6 +13,7 @@
 #include "gltf_asset.hpp"
 #include "gltf_meshopt.hpp"
 #include "rotkey/io/glb.hpp"
+#include "rotkey/io/gltf_hierarchy.hpp"
 #include "json_text.hpp"
 #include "rotkey/io/xyzw.hpp"
 #include "rotkey/number_format.hpp"
@@ -579,6 +580,8 @@ Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options) {
   if (!sources.ok()) return sources;
   if (Status accessors = checkAccessorKinds(asset->document); !accessors.ok()) return accessors;
   if (Status types = checkPropertyTypes(asset->document); !types.ok()) return types;
+  // A hierarchy that is not a forest cannot be played, nor written back valid.
+  if (Result<std::vector<RestNode>> nodes = nodeHierarchy(*asset); !nodes.ok()) return nodes.status();
   Result<std::string> warn = loadBuffers(bytes, json_text, bin, options, *asset);
   if (!warn.ok()) return warn.status();
 

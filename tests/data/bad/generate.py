@@ -187,6 +187,8 @@ emit("gltf/data_uri_longer.gltf", gltf(uri="data:application/octet-stream;base64
 emit("gltf/data_uri_not_base64.gltf", gltf(uri="data:application/octet-stream," + "A" * 80), GLTF, "buffers[0].uri: data: URI \"data:application/octet-stream,\" is not one rotkey reads (data:application/octet-stream;base64, or data:application/gltf-buffer;base64,)")
 emit("gltf/byte_length_negative.gltf", gltf(lambda d: d["buffers"][0].update(byteLength=-60)), GLTF, "buffers[0].byteLength: must be a whole number of bytes, got -60")
 emit("gltf/node_name_number.gltf", gltf(lambda d: d["nodes"][0].update(name=5)), GLTF, "nodes[0].name: must be a string, got 5")
+emit("gltf/node_own_child.gltf", gltf(lambda d: d["nodes"][0].update(children=[0])), GLTF, "nodes[0].children: node 0 is its own child")
+emit("gltf/node_scale_two_numbers.gltf", gltf(lambda d: d["nodes"][0].update(scale=[1, 1])), GLTF, "nodes[0].scale: must be an array of 3 numbers")
 emit("gltf/interpolation_null.gltf", gltf(lambda d: sampler(d).update(interpolation=None)), GLTF, "animations[0].samplers[0].interpolation: must be a string, got null")
 emit("gltf/not_an_object.gltf", "[]", GLTF, "/: not a glTF asset (the JSON is an array, not an object)")
 emit("gltf/a_number.gltf", "42", GLTF, "/: not a glTF asset (the JSON is a number, not an object)")
