@@ -71,6 +71,9 @@ add_library(rotkey_core STATIC
   src/core/resample.cpp
   src/core/track_stats.cpp
   src/core/value_error.cpp
+  src/core/value_reduce.cpp
+  src/core/resample_values.cpp
+  src/core/world_error.cpp
 )
 target_include_directories(rotkey_core PUBLIC include)
 target_link_libraries(rotkey_core PUBLIC rotkey_platform glm::glm)

@@ -19,6 +19,7 @@ add_executable(rotkey_unit_tests
   unit/test_pending_outputs.cpp
   unit/test_gltf_stream_writer.cpp
   unit/test_utf8.cpp
+  unit/test_world_error.cpp
 )
 # For the headers inside src/ ("cli/output.hpp", "io/utf8.hpp").
 target_include_directories(rotkey_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

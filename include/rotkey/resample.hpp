@@ -53,6 +53,11 @@ struct ResampleOptions {
   // for Euler keys); none: what the track itself means, its own interpolation.
   std::optional<Interpolation> method;
   std::optional<double> tolerance_rad;  // reduce keys within this error (and refine to reach it)
+  // Translation and scale: reduce keys while their playback stays within this distance (the
+  // channel's units) of the intended curve; where the grid alone strays further than half of
+  // it, the input's keys join the grid (or, for a cubic input, the grid's midpoints). Weights
+  // are not reduced.
+  std::optional<double> tolerance_distance;
   // Fill the report's errors (costs as much as the resampling). Without it they stay 0, and a
   // tolerance is still checked for its warning.
   bool measure = true;
@@ -89,6 +94,9 @@ struct ResampleReport {
   // With a tolerance the refinement could not meet (keys closer than kMinRefineSeconds would
   // be needed): the error reached, measured whatever `measure` says; else 0.
   double unmet_error_rad = 0;
+  // With tolerance_distance not met (a cubic input whose grid could not be made dense enough):
+  // the distance reached; else 0.
+  double unmet_distance = 0;
   int sign_flips_fixed = 0;  // input keys whose sign disagreed with the previous key
   int segments_split = 0;    // grid segments split because the curve turned >= 179° in them
   Warnings warnings;  // what changes what the user gets
@@ -107,7 +115,8 @@ struct ResampledTrack {
 // measures the output against the intended curve at every dense key and check point: for a
 // chain of arcs its keys and the middles of its arcs, for other curves seven or more
 // evenly spaced points an interval and the input keys. Translation, scale and weights are
-// sampled with their own interpolation and written linear (step stays step).
+// sampled with their own interpolation and written linear (step stays step), reduced within
+// tolerance_distance, and measured whenever it is given.
 ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid, const ResampleOptions& options);
 // The track resampleTrack makes of `track` with `method`, without keys: what a writer needs of
 // it before the keys are made.

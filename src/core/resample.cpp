@@ -15,9 +15,9 @@
 #include "rotkey/number_format.hpp"
 #include "rotkey/reduce.hpp"
 #include "rotkey/refine.hpp"
-#include "rotkey/value_error.hpp"
 #include "rotkey/slerp_chain.hpp"
 #include "rotkey/snorm16.hpp"
+#include "resample_values.hpp"
 
 namespace rotkey {
 namespace {
@@ -323,17 +323,6 @@ double checkPoints(CurveSampler& curve, double t0, SegmentPosition p0, const Qua
   return points.turnBound();
 }
 
-// A time within keySnapSeconds of an input key is that key's time. `first` is the index of the
-// first key at or after t − keySnapSeconds(t), however the caller found it.
-double snapToKey(const std::vector<double>& keys, size_t first, double t) {
-  return first < keys.size() && std::fabs(keys[first] - t) <= keySnapSeconds(t) ? keys[first] : t;
-}
-
-double snapToKey(const std::vector<double>& keys, double t) {
-  const auto first = std::lower_bound(keys.begin(), keys.end(), t - keySnapSeconds(t));
-  return snapToKey(keys, static_cast<size_t>(first - keys.begin()), t);
-}
-
 // The positions of increasing times among the keys, as locate() and sampleGrid find them, from
 // one walk over the keys instead of a search for each question.
 class GridWalk {
@@ -449,56 +438,6 @@ void reportSigns(const Track& track, CurveSampler& curve, std::optional<Interpol
     report.warnings.push_back("keys " + std::to_string(signs.first_half_turn) + " and " + std::to_string(signs.first_half_turn + 1) +
                               " are 180 deg apart: the direction of the short path between them is undefined");
   }
-}
-
-// Whether every key of `t` has the same values (as float32, with `float32`: as glTF stores them).
-bool holdsStill(const Track& t, bool float32) {
-  const auto stored = [float32](double v) { return float32 ? static_cast<double>(static_cast<float>(v)) : v; };
-  for (size_t i = t.width; i < t.values.size(); ++i) {
-    if (stored(t.values[i]) != stored(t.values[i % t.width])) return false;
-  }
-  return true;
-}
-
-ResampledTrack resampleValues(const Track& track, const std::vector<double>& grid, const ResampleOptions& options) {
-  ResampledTrack out;
-  Track intended = track;
-  if (options.method == Interpolation::kStep) intended.interpolation = Interpolation::kStep;
-  out.track = resampledTrackWithoutKeys(track, options.method);
-  Track& t = out.track;
-  t.times = grid;
-  t.values.assign(grid.size() * track.width, 0.0);
-  for (size_t k = 0; k < grid.size(); ++k) sampleValues(intended, snapToKey(track.times, grid[k]), &t.values[k * track.width]);
-  // Compact storage: a channel that holds still plays the same from its two ends, and its two
-  // keys share the times of every other channel that does.
-  if (options.storage && grid.size() > 2 && holdsStill(t, options.float32_times)) {
-    t.times = {grid.front(), grid.back()};
-    t.values.resize(2 * track.width);
-  }
-  out.report.keys_in = track.keyCount();
-  out.report.keys_out = t.times.size();
-  if (options.measure) {
-    // A grid time that snaps to a key is that key (snapToKey): the intended curve's key is
-    // measured there too, not a rounding step away.
-    for (size_t k = 0, g = 0; k < intended.times.size(); ++k) {
-      while (g < grid.size() && grid[g] < intended.times[k] - keySnapSeconds(intended.times[k])) ++g;
-      if (g == grid.size() || std::fabs(grid[g] - intended.times[k]) > keySnapSeconds(intended.times[k])) continue;
-      const bool ordered = (k == 0 || intended.times[k - 1] < grid[g]) && (k + 1 == intended.times.size() || grid[g] < intended.times[k + 1]);
-      if (ordered) intended.times[k] = grid[g];
-    }
-    // glTF stores the values as float32: what a player shows is the rounded value; compact
-    // storage keeps weights in [-1, 1] as normalised SHORT.
-    Track played;
-    if (options.float32_times) {
-      played = t;
-      const bool shorts = options.storage && weightsFitSnorm16(t);
-      for (double& v : played.values) v = shorts ? fromSnorm16(snorm16(v)) : static_cast<double>(static_cast<float>(v));
-    }
-    const DistanceError error = valueDistance(options.float32_times ? played : t, intended);
-    out.report.max_distance = error.max;
-    out.report.rms_distance = error.rms;
-  }
-  return out;
 }
 
 }  // namespace
