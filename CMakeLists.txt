@@ -116,6 +116,7 @@ add_library(rotkey_cli STATIC
   src/cli/into.cpp
   src/cli/resample.cpp
   src/cli/report.cpp
+  src/cli/world_tolerance.cpp
   src/cli/number_list.cpp
   src/cli/text.cpp
   src/cli/inspect.cpp

@@ -4,7 +4,10 @@
 motion with holds, and 5% of the keys stored with the opposite quaternion sign (as real
 exporters do). The large size is the issue's 10M-key, 200 MB file.
 
-    bench/generate.py small|medium|large OUT.glb
+    bench/generate.py small|medium|large OUT.glb [--chain]
+
+With --chain the nodes form one chain, each 0.05 from its parent (the hierarchy that
+--tolerance-distance is measured on).
 """
 import json
 import struct
@@ -64,10 +67,16 @@ def main():
         shift = int(rng.integers(0, keys))
         add(times, {"type": "SCALAR", "min": [0.0], "max": [float(np.float32((keys - 1) / RATE))]})
         add(np.roll(first, shift, axis=0).astype(np.float32).tobytes(), {"type": "VEC4"})
+    chain = sys.argv[3:] == ["--chain"]
+    nodes = [{"name": f"joint{c}"} for c in range(channels)]
+    if chain:
+        for c in range(channels - 1):
+            nodes[c]["children"] = [c + 1]
+            nodes[c + 1]["translation"] = [0.0, 0.05, 0.0]
     doc = {
         "asset": {"version": "2.0", "generator": "rotkey bench/generate.py"},
-        "scene": 0, "scenes": [{"nodes": list(range(channels))}],
-        "nodes": [{"name": f"joint{c}"} for c in range(channels)],
+        "scene": 0, "scenes": [{"nodes": [0] if chain else list(range(channels))}],
+        "nodes": nodes,
         "animations": [{"name": "bench", "channels": [{"sampler": c, "target": {"node": c, "path": "rotation"}} for c in range(channels)],
                         "samplers": [{"input": 2 * c, "output": 2 * c + 1, "interpolation": "LINEAR"} for c in range(channels)]}],
         "accessors": accessors, "bufferViews": views, "buffers": [{"byteLength": offset}],

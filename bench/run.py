@@ -2,7 +2,10 @@
 """The benchmark: whole-process wall time and peak memory of rotkey, side by side with gltfpack
 and glTF-Transform when they are installed, on the synthetic GLBs of bench/generate.py.
 
-    bench/run.py [--sizes small,medium,large] [--runs 5] [--work DIR] [--rotkey PATH]
+    bench/run.py [--sizes small,medium,large] [--runs 5] [--work DIR] [--rotkey PATH] [--chain]
+
+With --chain the nodes form one chain 0.05 apart (bench/generate.py --chain), and the rows of
+--tolerance-distance join the others.
 
 Runs of the tools alternate (rotkey, gltfpack, ..., rotkey, gltfpack, ...) so that a slow
 moment of the machine hurts all of them alike; the table shows medians. Peak memory is the
@@ -94,10 +97,15 @@ def gltf_transform_command():
     return None
 
 
-def cases(rotkey, work, size):
+def cases(rotkey, work, size, chain):
     """(label, command, output) for every tool present."""
     source = os.path.join(work, f"{size}.glb")
     out = lambda name: os.path.join(work, f"{size}-{name}.glb")  # noqa: E731
+    if chain:
+        # A world-space bound over the chain (10 m long at the large size), at two distances.
+        for distance in ("1", "0.1"):
+            yield f"rotkey tolerance-distance {distance}", [rotkey, "resample", source, "-o", out("rotkey-distance"), "--fps", "60", "--method", "slerp",
+                                                           "--tolerance-distance", distance], None
     yield "rotkey slerp", [rotkey, "resample", source, "-o", out("rotkey-slerp"), "--fps", "60", "--method", "slerp"], out("rotkey-slerp")
     yield "rotkey bezier", [rotkey, "resample", source, "-o", out("rotkey-bezier"), "--fps", "60", "--method", "bezier"], None
     yield "rotkey tolerance 0.1", [rotkey, "resample", source, "-o", out("rotkey-tol"), "--fps", "60", "--tolerance", "0.1"], None
@@ -126,21 +134,23 @@ def main():
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--work", default=os.path.join(os.environ.get("TMPDIR", "/tmp"), "rotkey-bench"))
     parser.add_argument("--rotkey", default=os.path.join(HERE, "..", "build", "rotkey"))
+    parser.add_argument("--chain", action="store_true", help="the nodes form one chain; adds the --tolerance-distance rows")
     args = parser.parse_args()
     os.makedirs(args.work, exist_ok=True)
 
-    print(f"{'size':8} {'tool':26} {'wall s':>8} {'peak MB':>8} {'Mkeys/s':>8} {'x rotkey time':>13} {'x rotkey mem':>12} {'max error rad':>13}")
+    print(f"{'size':12} {'tool':26} {'wall s':>8} {'peak MB':>8} {'Mkeys/s':>8} {'x rotkey time':>13} {'x rotkey mem':>12} {'max error rad':>13}")
     for size in args.sizes.split(","):
         channels, keys = SIZES[size]
-        source = os.path.join(args.work, f"{size}.glb")
+        name = size + ("-chain" if args.chain else "")
+        source = os.path.join(args.work, f"{name}.glb")
         if not os.path.exists(source):
-            subprocess.run([sys.executable, os.path.join(HERE, "generate.py"), size, source], check=True)
-        todo = list(cases(args.rotkey, args.work, size))
+            subprocess.run([sys.executable, os.path.join(HERE, "generate.py"), size, source] + (["--chain"] if args.chain else []), check=True)
+        todo = list(cases(args.rotkey, args.work, name, args.chain))
         walls, peaks = {c[0]: [] for c in todo}, {c[0]: [] for c in todo}
         unmet = set()  # a tolerance rotkey could not meet (exit 3): timed, and said so
         for _ in range(args.runs):
             for label, command, _ in todo:
-                allowed = (0, 3) if command[0] == args.rotkey and "--tolerance" in command else (0,)
+                allowed = (0, 3) if command[0] == args.rotkey and any(o.startswith("--tolerance") for o in command) else (0,)
                 wall, peak, code = run_once(command, args.work, allowed)
                 walls[label].append(wall)
                 peaks[label].append(peak)
@@ -151,7 +161,7 @@ def main():
         for label, _, output in todo:
             wall, peak = statistics.median(walls[label]), statistics.median(peaks[label])
             error = "unmet: exit 3" if label in unmet else f"{max_error_rad(source, output):.2e}" if output else ""
-            print(f"{size:8} {label:26} {wall:8.3f} {peak / 2**20:8.1f} {channels * keys / wall / 1e6:8.1f} "
+            print(f"{name:12} {label:26} {wall:8.3f} {peak / 2**20:8.1f} {channels * keys / wall / 1e6:8.1f} "
                   f"{wall / base_wall:13.2f} {peak / base_peak:12.2f} {error:>13}", flush=True)
 
 

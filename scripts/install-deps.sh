@@ -3,7 +3,8 @@
 #   scripts/install-deps.sh          build dependencies
 #   scripts/install-deps.sh --test   also the test tools: pytest, scipy, jsonschema, pillow (PyPI),
 #                                    Chromium (for the plot screenshot) and the Khronos
-#                                    glTF-Validator, meshoptimizer's decoder, gltfpack 1.3 and three.js (npm), into
+#                                    glTF-Validator, meshoptimizer's decoder, gltfpack 1.3, three.js and
+#                                    glTF-Transform's CLI (npm), into
 #                                    tests/validator/, and gltfpack (Debian)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -49,7 +50,8 @@ if ! python3 -c "import pytest, scipy, numpy, jsonschema, PIL" 2>/dev/null; then
 fi
 
 if [[ ! -f tests/validator/node_modules/gltf-validator/package.json || ! -f tests/validator/node_modules/meshoptimizer/package.json ||
-      ! -f tests/validator/node_modules/gltfpack/package.json || ! -f tests/validator/node_modules/three/package.json ]]; then
-  echo "install-deps: installing gltf-validator, meshoptimizer, gltfpack and three from npm"
+      ! -f tests/validator/node_modules/gltfpack/package.json || ! -f tests/validator/node_modules/three/package.json ||
+      ! -f tests/validator/node_modules/@gltf-transform/cli/package.json ]]; then
+  echo "install-deps: installing gltf-validator, meshoptimizer, gltfpack, three and @gltf-transform/cli from npm"
   npm install --prefix tests/validator --no-package-lock --no-audit --no-fund --loglevel=error >/dev/null
 fi

@@ -13,6 +13,7 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "rotkey/io/format.hpp"
@@ -95,16 +96,22 @@ Status checkJobPaths(const std::vector<Job>& jobs, bool embed, const std::string
 }
 
 // One report of every worker's channels, each naming its input: {"channels": [...]}, one
-// channel per line, as resample's. Workers that failed wrote none.
+// channel per line, as resample's, and the largest "max_world_error" where they give one.
+// Workers that failed wrote none.
 std::string mergedReport(const std::vector<Job>& jobs) {
   using json = nlohmann::ordered_json;
   std::string out = "{\"channels\": [";
   size_t count = 0;
+  std::optional<json> world;
   for (const Job& job : jobs) {
     std::ifstream file(job.report, std::ios::binary);
     if (!file) continue;
     const json report = json::parse(file, nullptr, false);
     if (!report.is_object() || !report.contains("channels") || !report["channels"].is_array()) continue;
+    if (report.contains("max_world_error") && report["max_world_error"].is_number() &&
+        (!world || report["max_world_error"].get<double>() > world->get<double>())) {
+      world = report["max_world_error"];
+    }
     for (const json& channel : report["channels"]) {
       json named = json::object();
       named["input"] = job.input;
@@ -112,7 +119,9 @@ std::string mergedReport(const std::vector<Job>& jobs) {
       out += (count++ > 0 ? ",\n  " : "\n  ") + named.dump();
     }
   }
-  return out + (count == 0 ? "]}\n" : "\n]}\n");
+  out += count == 0 ? "]" : "\n]";
+  if (world) out += ", \"max_world_error\": " + world->dump();
+  return out + "}\n";
 }
 
 }  // namespace

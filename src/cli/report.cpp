@@ -22,9 +22,12 @@ std::string quoted(const std::string& text) {
 
 std::string degrees(double radians) { return formatNumberRounded(radians * 180.0 / kPi); }
 
+// A bound printed so that rounding to the printed digits never takes it below the truth.
+std::string roundedUp(double value) { return formatNumberRounded(value * (1 + 1e-12)); }
+
 }  // namespace
 
-std::string reportJson(const std::vector<ChannelReport>& channels) {
+std::string reportJson(const std::vector<ChannelReport>& channels, std::optional<double> max_world_error) {
   std::string out = "{\"channels\": [";
   for (size_t n = 0; n < channels.size(); ++n) {
     const Track& t = *channels[n].track;
@@ -40,13 +43,16 @@ std::string reportJson(const std::vector<ChannelReport>& channels) {
     } else {
       out += ", \"max_distance\": " + formatNumberRounded(r.max_distance) + ", \"rms_distance\": " + formatNumberRounded(r.rms_distance);
     }
+    if (channels[n].max_world_error) out += ", \"max_world_error\": " + roundedUp(*channels[n].max_world_error);
     out += ", \"sign_flips_fixed\": " + std::to_string(r.sign_flips_fixed);
     out += ", \"segments_split\": " + std::to_string(r.segments_split);
     out += ", \"warnings\": [";
     for (size_t w = 0; w < r.warnings.size(); ++w) out += (w > 0 ? ", " : "") + quoted(r.warnings[w]);
     out += "]}";
   }
-  out += channels.empty() ? "]}\n" : "\n]}\n";
+  out += channels.empty() ? "]" : "\n]";
+  if (max_world_error) out += ", \"max_world_error\": " + roundedUp(*max_world_error);
+  out += "}\n";
   return out;
 }
 

@@ -15,6 +15,8 @@
 #include "rotkey/io/gltf_stream_writer.hpp"
 #include "rotkey/resample.hpp"
 #include "validators.hpp"
+#include "into.hpp"
+#include "world_tolerance.hpp"
 
 namespace rotkey::cli {
 namespace {
@@ -120,7 +122,8 @@ struct ChannelWork {
   const io::GltfAsset* asset;  // where deferred keys are read from
   bool deferred;               // glTF input: keys are read in the workers
   const Grids& grids;
-  const ResampleOptions& options;
+  const std::vector<ResampleOptions>& options;  // one for every track, or one for all
+  const ResampleOptions& of(size_t track) const { return options.size() == 1 ? options[0] : options[track]; }
   const std::map<std::string, io::SharedGltfTimes>& shared_times;  // glTF output: the grids in float32
   io::GltfStreamWriter* writer;  // glTF output, else null
 };
@@ -146,7 +149,7 @@ Status resampleChannels(const ChannelWork& work, size_t threads, std::vector<Tra
         if (!read_errors[n].ok()) continue;
       }
       // Its rotations become the curve's keys; the rest of the track stays for what follows.
-      results[n] = resampleTrack(std::move(track), work.grids.of(n), work.options, std::move(continuous_signs));
+      results[n] = resampleTrack(std::move(track), work.grids.of(n), work.of(n), std::move(continuous_signs));
       if (work.writer != nullptr) {
         encode_errors[n] = work.writer->put(n, results[n].track, &work.shared_times.at(work.grids.key_of_track[n]), results[n].report.storage_precision);
         results[n].track = emptyLike(results[n].track);  // its doubles are done with
@@ -184,9 +187,10 @@ Result<ResampleRequest> parseRequest(const ResampleArguments& args) {
   const auto usage = [](const std::string& message) { return Status{Code::kUsage, "", message}; };
   ResampleRequest request;
   request.in_place = args.fps == 0 && args.times.empty();
-  if (request.in_place && args.tolerance_deg <= 0) {
-    return usage("resample needs --fps N, --times T0,T1,... or, to reduce keys in place, --tolerance DEG");
+  if (request.in_place && args.tolerance_deg <= 0 && args.tolerance_distance <= 0) {
+    return usage("resample needs --fps N, --times T0,T1,... or, to reduce keys in place, --tolerance DEG or --tolerance-distance D");
   }
+  if (args.shell >= 0 && args.tolerance_distance <= 0) return usage("--shell is for --tolerance-distance");
   if (args.report == "-" && args.output == "-") return usage("--report - and -o - cannot both use standard output");
   Result<std::optional<Interpolation>> method = parseMethod(args.method);
   if (!method.ok()) return method.status();
@@ -202,6 +206,7 @@ Result<ResampleRequest> parseRequest(const ResampleArguments& args) {
   if (!output_format.ok()) return output_format.status();
   request.output_format = output_format.value();
   request.options.float32_times = request.output_format != io::Format::kJson;
+  if (!args.into.empty() && !request.options.float32_times) return usage("--into writes a glTF asset; give a .gltf or .glb output");
   if ((args.quantize || args.compress) && !request.options.float32_times) {
     return usage(std::string(args.compress ? "--compress" : "--quantize") + " is for glTF output; JSON keeps every number");
   }
@@ -250,16 +255,107 @@ std::unique_ptr<io::GltfStreamWriter> gltfWriter(const ResampleArguments& args, 
 }
 
 // A tolerance the refinement could not meet fails the run, and nothing is written.
-Status checkTolerancesMet(const std::vector<Track>& tracks, const std::vector<ResampledTrack>& results, double tolerance_deg) {
+// `given`: --tolerance, which a track's tolerance below it was not (its --tolerance-distance share was).
+Status checkTolerancesMet(const std::vector<Track>& tracks, const std::vector<ResampledTrack>& results, const ChannelWork& work,
+                          std::optional<double> given) {
   for (size_t n = 0; n < tracks.size(); ++n) {
-    if (results[n].report.unmet_error_rad > 0) {
+    if (results[n].report.unmet_distance > 0) {
       return {Code::kUnmet, channelName(tracks[n]),
-              "the tolerance of " + formatNumberShort(tolerance_deg) + " deg cannot be met: the error reaches " +
+              "its share of --tolerance-distance, " + formatNumberShort(*work.of(n).tolerance_distance) + ", cannot be met: the error reaches " +
+                  formatNumberShort(results[n].report.unmet_distance)};
+    }
+    const double tolerance = work.of(n).tolerance_rad.value_or(0);
+    if (results[n].report.unmet_error_rad > 0) {
+      const bool share = !given || tolerance < *given;
+      return {Code::kUnmet, channelName(tracks[n]),
+              (share ? "its share of --tolerance-distance, " + formatNumberShort(tolerance * 180 / kPi) + " deg," : "the tolerance of " + formatNumberShort(tolerance * 180 / kPi) + " deg") +
+                  " cannot be met: the error reaches " +
                   formatNumberShort(results[n].report.unmet_error_rad * 180 / kPi) + " deg with keys " + formatNumberShort(kMinRefineSeconds * 1e6) +
                   " us apart"};
     }
   }
   return Status::success();
+}
+
+// --tolerance-distance: the plan, and each track's options with its share (a rotation's
+// within --tolerance too).
+Result<WorldPlan> worldPlan(const ResampleArguments& args, const LoadedInput& input, bool deferred, std::vector<ResampleOptions>& options) {
+  const std::vector<Track>& tracks = input.clip.tracks;
+  std::vector<std::string> animations;
+  for (const Track& t : tracks) animations.push_back(animationKey(t));
+  const std::optional<double> shell = args.shell >= 0 ? std::optional<double>(args.shell) : std::nullopt;
+  Result<WorldPlan> plan = planWorldTolerance(input, deferred, animations, args.tolerance_distance, shell, options.front().storage);
+  if (!plan.ok()) return plan;
+  const ResampleOptions shared = options.front();
+  options.assign(tracks.size(), shared);
+  for (size_t n = 0; n < tracks.size(); ++n) {
+    const std::optional<double> share = plan.value().tolerances[n];
+    if (!share) continue;
+    if (tracks[n].path == Path::kRotation) {
+      options[n].tolerance_rad = std::min(shared.tolerance_rad.value_or(*share), *share);
+    } else {
+      options[n].tolerance_distance = *share;
+    }
+  }
+  return plan;
+}
+
+// The world error the channels' errors bound: each rotation's measured error (or, unmeasured,
+// its tolerance, which the resampling kept), each translation's and scale's measured distance.
+// Errors: kUnmet when it exceeds the distance.
+Result<WorldErrors> worldErrorsMet(const WorldPlan& plan, const ChannelWork& work, const std::vector<ResampledTrack>& results, double distance) {
+  std::vector<double> errors(results.size(), 0.0);
+  for (size_t n = 0; n < results.size(); ++n) {
+    const ResampleOptions& options = work.of(n);
+    const ResampleReport& report = results[n].report;
+    const bool rotation = results[n].track.path == Path::kRotation;
+    errors[n] = rotation ? (options.measure ? report.max_error_rad : options.tolerance_rad.value_or(kPi)) : report.max_distance;
+  }
+  WorldErrors world = worldErrors(plan, errors);
+  if (world.worst > distance) {
+    return Status{Code::kUnmet, "", "--tolerance-distance " + formatNumberShort(distance) + " cannot be met: " + world.worst_node + " may stray by " +
+                                        formatNumberShort(world.worst)};
+  }
+  return world;
+}
+
+// Reads the input (with --into, merged into the asset) and refuses a path written that is read.
+// On an error, prints it and returns its exit code; else 0, with `out` set.
+int loadResampleInput(const ResampleArguments& args, const ResampleRequest& request, const CommonOptions& common, std::optional<LoadedInput>& out) {
+  const std::string input_name = displayName(args.input);
+  // glTF keys are read channel by channel later, so that all of them are never decoded at once.
+  // --into reads the asset's channels at once, beside the input's tracks.
+  const LoadOptions load{args.from, args.allow_outside_paths, args.scale, args.strict, args.into.empty()};
+  Result<LoadedInput> loaded = loadInput(args.input, load);
+  if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : input_name, loaded.status());
+  for (const std::string& warning : loaded.value().warnings) reportWarning(common, input_name, warning);
+  if (request.output_format == io::Format::kJson) warnAboutPassThrough(common, input_name, loaded.value());
+  std::vector<io::NamedPath> reads, writes;
+  addReads(reads, args.input, loaded.value(), "the input");
+  if (!args.into.empty()) {
+    loaded = mergeInto(std::move(loaded).value(), args.into, load, common);
+    if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : args.into, loaded.status());
+    addReads(reads, args.into, loaded.value(), "the --into asset");
+  }
+  addWrites(writes, args.output, request.output_format, args.embed, "-o", &reads);
+  if (!args.report.empty()) addWrites(writes, args.report, io::Format::kJson, false, "--report", nullptr);
+  if (Status aliased = io::checkNothingWrittenIsRead(reads, writes); !aliased.ok()) return reportError("", aliased);
+  out = std::move(loaded).value();
+  return 0;
+}
+
+// -v: what the glTF writer saved and when it wrote.
+void reportWriting(const ResampleArguments& args, const CommonOptions& common, const io::GltfStreamWriter& writer, io::GltfStreamWriter::Written written) {
+  if (args.compress) {
+    const auto [from, to] = writer.compressed();
+    reportVerbose(common, args.output + ": animation data compressed from " + std::to_string(from) + " to " + std::to_string(to) + " bytes (" +
+                              formatNumberShort(std::round(from > 0 ? 1000.0 * static_cast<double>(to) / static_cast<double>(from) : 1000.0) / 10) + "%)");
+  }
+  if (written == io::GltfStreamWriter::Written::kWhileTheChannelsCame) {
+    reportVerbose(common, args.output + ": written while the channels were resampled");
+  } else if (written == io::GltfStreamWriter::Written::kAfterItsJsonOutgrewItsReserve) {
+    reportVerbose(common, args.output + ": its JSON outgrew the room planned for it: written after the channels");
+  }
 }
 
 }  // namespace
@@ -286,6 +382,15 @@ void setupResample(CLI::App& app, ResampleArguments& options) {
   resample->add_option("--tolerance", options.tolerance_deg,
                        "Remove keys while glTF playback stays within this many degrees of the curve")
       ->check(positiveNumber());
+  resample->add_option("--tolerance-distance", options.tolerance_distance,
+                       "Remove keys while every node, and every point within --shell of it, stays within this distance (scene units) of "
+                       "where the input puts it; translations and scales included")
+      ->check(positiveNumber());
+  resample->add_option("--shell", options.shell,
+                       "With --tolerance-distance: the radius of the points around each node that count (default: each node's longest child offset)")
+      ->check(CLI::NonNegativeNumber);
+  resample->add_option("--into", options.into, "JSON input: apply the tracks to the nodes of this .gltf/.glb, matched by name (its hierarchy bounds "
+                                               "--tolerance-distance)");
   resample->add_option("--report", options.report, "Write the per-channel error report (JSON) to FILE, or - for standard output");
   resample->add_option("--rotation", options.rotation, "JSON output representation (as in convert)");
   resample->add_option("--order", options.order, "Axis order for --rotation euler/fixed");
@@ -312,20 +417,20 @@ int runResample(const ResampleArguments& args, const CommonOptions& common) {
   Status spared = io::checkStandardOutputIsNotAnInput({args.input}, {args.output, args.report});
   if (!spared.ok()) return reportError("", spared);
   const std::string input_name = displayName(args.input);
-  // glTF keys are read channel by channel below, so that all of them are never decoded at once.
-  Result<LoadedInput> loaded = loadInput(args.input, {args.from, args.allow_outside_paths, args.scale, args.strict, true});
-  if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : input_name, loaded.status());
-  for (const std::string& warning : loaded.value().warnings) reportWarning(common, input_name, warning);
-  if (json_output) warnAboutPassThrough(common, input_name, loaded.value());
-  LoadedInput& input = loaded.value();
-  std::vector<io::NamedPath> reads, writes;
-  addReads(reads, args.input, input, "the input");
-  addWrites(writes, args.output, request.output_format, args.embed, "-o", &reads);
-  if (!args.report.empty()) addWrites(writes, args.report, io::Format::kJson, false, "--report", nullptr);
-  if (Status aliased = io::checkNothingWrittenIsRead(reads, writes); !aliased.ok()) return reportError("", aliased);
+  std::optional<LoadedInput> loaded;
+  if (const int code = loadResampleInput(args, request, common, loaded); code != 0) return code;
+  LoadedInput& input = *loaded;
 
   std::map<std::string, std::string> names;  // for messages
-  const bool deferred = input.format == io::Format::kGltf || input.format == io::Format::kGlb;
+  const bool deferred = (input.format == io::Format::kGltf || input.format == io::Format::kGlb) && args.into.empty();
+  std::vector<ResampleOptions> options{request.options};
+  std::optional<WorldPlan> world_plan;
+  if (args.tolerance_distance > 0) {
+    Result<WorldPlan> planned = worldPlan(args, input, deferred, options);
+    if (!planned.ok()) return reportError(planned.status().code == Code::kUsage ? "" : input_name, planned.status());
+    world_plan = std::move(planned).value();
+    reportVerbose(common, input_name + ": --tolerance-distance: " + world_plan->shell_note);
+  }
   Result<Grids> made = animationGrids(input, deferred, args.fps, request.explicit_times, request.in_place, &names);
   if (!made.ok()) return reportError(input_name, made.status());
   Grids& grids = made.value();
@@ -346,9 +451,17 @@ int runResample(const ResampleArguments& args, const CommonOptions& common) {
   std::vector<ResampledTrack> results(tracks.size());
   const size_t threads = std::min<size_t>(tracks.size(), args.threads > 0 ? static_cast<size_t>(args.threads)
                                                                            : std::max(1u, std::thread::hardware_concurrency()));
-  const ChannelWork work{asset, deferred, grids, request.options, shared_times, writer.get()};
+  const ChannelWork work{asset, deferred, grids, options, shared_times, writer.get()};
   if (Status failed = resampleChannels(work, threads, tracks, results); !failed.ok()) return reportError(input_name, failed);
-  if (Status met = checkTolerancesMet(tracks, results, args.tolerance_deg); !met.ok()) return reportError(input_name, met);
+  if (Status met = checkTolerancesMet(tracks, results, work, request.options.tolerance_rad); !met.ok()) return reportError(input_name, met);
+  std::optional<WorldErrors> world;
+  if (world_plan) {
+    Result<WorldErrors> bounded = worldErrorsMet(*world_plan, work, results, args.tolerance_distance);
+    if (!bounded.ok()) return reportError(input_name, bounded.status());
+    world = std::move(bounded).value();
+    reportVerbose(common, input_name + ": the node that may stray most is " + world->worst_node + ", by at most " + formatNumberShort(world->worst) +
+                              " (--tolerance-distance " + formatNumberShort(args.tolerance_distance) + ")");
+  }
 
   Clip output;
   std::vector<ChannelReport> reports;
@@ -365,12 +478,12 @@ int runResample(const ResampleArguments& args, const CommonOptions& common) {
       warnAboutGimbalLock(common, input_name, channelName(track), expressed);
       output.tracks.push_back(std::move(expressed.track));
     }
-    reports.push_back({&track, std::move(resampled.report)});
+    reports.push_back({&track, std::move(resampled.report), world ? std::optional<double>(world->of_track[n]) : std::nullopt});
   }
 
   // The report is written with the output, so that on any error neither is.
   std::vector<io::OutputFile> report;
-  if (!args.report.empty()) report.push_back({args.report, reportJson(reports)});
+  if (!args.report.empty()) report.push_back({args.report, reportJson(reports, world ? std::optional<double>(world->worst) : std::nullopt)});
   if (json_output) {
     Result<std::vector<io::OutputFile>> files = clipFiles(output, {args.output, request.output_format, nullptr, request.rotation.json}, nullptr);
     if (!files.ok()) return reportError(input_name, files.status());
@@ -382,16 +495,7 @@ int runResample(const ResampleArguments& args, const CommonOptions& common) {
   Result<io::GltfStreamWriter::Written> written = writer->finish(output, report, &warnings);
   for (const std::string& warning : warnings) reportWarning(common, args.output, warning);
   if (!written.ok()) return reportError(written.status().code == Code::kOutputFailed ? "" : input_name, written.status());
-  if (args.compress) {
-    const auto [from, to] = writer->compressed();
-    reportVerbose(common, args.output + ": animation data compressed from " + std::to_string(from) + " to " + std::to_string(to) + " bytes (" +
-                              formatNumberShort(std::round(from > 0 ? 1000.0 * static_cast<double>(to) / static_cast<double>(from) : 1000.0) / 10) + "%)");
-  }
-  if (written.value() == io::GltfStreamWriter::Written::kWhileTheChannelsCame) {
-    reportVerbose(common, args.output + ": written while the channels were resampled");
-  } else if (written.value() == io::GltfStreamWriter::Written::kAfterItsJsonOutgrewItsReserve) {
-    reportVerbose(common, args.output + ": its JSON outgrew the room planned for it: written after the channels");
-  }
+  reportWriting(args, common, *writer, written.value());
   return 0;
 }
 

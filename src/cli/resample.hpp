@@ -15,6 +15,9 @@ struct ResampleArguments {
   std::string times;  // --times T0,T1,...
   std::string method;
   double tolerance_deg = 0;  // 0: no reduction
+  double tolerance_distance = 0;  // --tolerance-distance D (scene units); 0: none
+  double shell = -1;              // --shell S; < 0: derived from the skeleton
+  std::string into;               // --into ASSET: JSON tracks applied to an asset's nodes
   std::string report;        // --report FILE|-
   std::string rotation, order, frame, unit;
   bool embed = false;

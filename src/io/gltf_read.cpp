@@ -358,8 +358,9 @@ class AnimationReader {
   // The output half of readSampler, for a track whose times are read.
   // `done_with_values`: tell the buffer the values are read (see AccessorValues::dropPages).
   // `continuous_signs`: see readDeferredKeys.
+  // `most_rotations`: LINEAR and STEP rotations keep only their first keys, and their times.
   Status readValues(const json& sampler, const std::string& where, Track& track, bool done_with_values = false,
-                    std::optional<SignReport>* continuous_signs = nullptr) {
+                    std::optional<SignReport>* continuous_signs = nullptr, size_t most_rotations = SIZE_MAX) {
     const bool cubic = track.interpolation == Interpolation::kCubicSpline;
     const size_t keys = track.times.size();
     const bool rotation = track.path == Path::kRotation;
@@ -385,6 +386,7 @@ class AnimationReader {
     }
     track.storage = std::string(type) + " " + componentTypeName(output.value().component_type) + (output.value().normalized ? " normalized" : "");
     if (rotation && !cubic) {
+      if (keys > most_rotations) track.times.resize(most_rotations);
       std::optional<ContinuousSigns> signs;
       if (continuous_signs != nullptr) signs.emplace(keys);
       Status read = readRotations(output.value(), where, track, signs ? &*signs : nullptr);
@@ -624,14 +626,30 @@ Status readDeferredTimes(const GltfAsset& asset, Track& track) {
   return readSamplerTimes(asset, *sampler, where, track);
 }
 
-Status readDeferredKeys(const GltfAsset& asset, Track& track, std::optional<SignReport>* continuous_signs) {
+namespace {
+
+// The times of a deferred track and at most `most` of its values (all when `most` is SIZE_MAX);
+// `count`, if given, the number of its times.
+Status readDeferredValues(const GltfAsset& asset, Track& track, bool done_with_values, std::optional<SignReport>* continuous_signs,
+                          size_t most, size_t* count) {
   const auto [sampler_pointer, where] = deferredSampler(asset, track);
   const json& sampler = *sampler_pointer;
   if (Status read = readSamplerTimes(asset, sampler, where, track); !read.ok()) return read;
+  if (count) *count = track.times.size();
   Clip unused_clip;
   std::vector<GltfAsset::PassThrough> unused_pass_through;
   AnimationReader reader(asset, unused_clip, unused_pass_through, false);
-  return reader.readValues(sampler, where, track, /*done_with_values=*/true, continuous_signs);
+  return reader.readValues(sampler, where, track, done_with_values, continuous_signs, most);
+}
+
+}  // namespace
+
+Status readDeferredKeys(const GltfAsset& asset, Track& track, std::optional<SignReport>* continuous_signs) {
+  return readDeferredValues(asset, track, /*done_with_values=*/true, continuous_signs, SIZE_MAX, nullptr);
+}
+
+Status readDeferredKeyPrefix(const GltfAsset& asset, Track& track, size_t most, size_t* count) {
+  return readDeferredValues(asset, track, /*done_with_values=*/false, nullptr, most, count);
 }
 
 size_t nodeCount(const GltfAsset& asset) {

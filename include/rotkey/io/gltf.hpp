@@ -59,6 +59,10 @@ Result<GltfInput> readGltf(SharedBytes bytes, const GltfReadOptions& options);
 // STEP rotation keys are also made sign-continuous as they are read, and their report (that
 // of makeSignsContinuousReporting) is put there; other tracks leave it empty.
 Status readDeferredKeys(const GltfAsset& asset, Track& track, std::optional<SignReport>* continuous_signs = nullptr);
+// readDeferredKeys for estimates that need only some of a long track: LINEAR and STEP rotations
+// keep their first `most` keys (with their times); *count says how many the track has. The
+// errors of the keys read.
+Status readDeferredKeyPrefix(const GltfAsset& asset, Track& track, size_t most, size_t* count);
 // Of a track readGltf deferred: the index of its sampler's input accessor (tracks with the same
 // one have the same times), and its times alone, read into it with readDeferredKeys' errors.
 size_t deferredInputAccessor(const GltfAsset& asset, const Track& track);
