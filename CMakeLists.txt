@@ -125,11 +125,23 @@ add_library(rotkey_cli STATIC
   src/cli/diff.cpp
   src/cli/plot.cpp
   src/cli/batch.cpp
+  src/cli/app.cpp
+  src/cli/version.cpp
 )
 target_link_libraries(rotkey_cli PUBLIC rotkey_io CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 
+# The git revision --version prints, looked up at every build; the header changes (and
+# version.cpp recompiles) only when the revision does.
+set(ROTKEY_REVISION_HEADER ${PROJECT_BINARY_DIR}/generated/rotkey/revision.hpp)
+add_custom_target(rotkey_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${ROTKEY_REVISION_HEADER} -P ${PROJECT_SOURCE_DIR}/cmake/revision.cmake
+  BYPRODUCTS ${ROTKEY_REVISION_HEADER}
+  COMMENT "Looking up the git revision")
+add_dependencies(rotkey_cli rotkey_revision)
+target_include_directories(rotkey_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
+set_source_files_properties(src/cli/version.cpp PROPERTIES COMPILE_DEFINITIONS "ROTKEY_VERSION=\"${PROJECT_VERSION}\"")
+
 add_executable(rotkey src/cli/main.cpp)
-target_compile_definitions(rotkey PRIVATE ROTKEY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rotkey PRIVATE rotkey_cli)
 
 if(ROTKEY_FUZZ)

@@ -31,6 +31,10 @@ void takeManyInputs(CLI::App* sub, std::vector<std::string>& inputs) {
   sub->get_option("-o")->description("Output folder (created if missing); each input writes <stem>.<ext> there");
   sub->get_option("--to")->description("Format of every output: json, gltf, glb (default: each input's own, glb for BVH)");
   sub->get_option("--from")->description("Input format of every input: json, gltf, glb, bvh (default: each one's extension)");
+  const std::string example = sub->get_name() == "resample" ? "rotkey batch resample -o out/ --fps 30 --tolerance 0.1 a.bvh b.glb"
+                                                             : "rotkey batch convert -o out/ --to glb a.bvh b.bvh c.json";
+  setExamples(*sub, {example},
+              "Every option of rotkey " + sub->get_name() + ", for every input; -o names a folder.");
 }
 
 // The arguments after the batch subcommand's name, less the inputs, -o, --report (each worker
@@ -129,8 +133,10 @@ std::string mergedReport(const std::vector<Job>& jobs) {
 void setupBatch(CLI::App& app, BatchOptions& options) {
   CLI::App* batch = app.add_subcommand("batch",
                                        "Run convert or resample on many inputs in parallel: one output per input in a folder,\n"
-                                       "messages in input order, a summary, and the exit code of the worst input.\n"
-                                       "Example: rotkey batch resample -j 4 --fps 30 --tolerance 0.1 --to glb -o out/ mocap/*.bvh");
+                                       "messages in input order, a summary, and the exit code of the worst input.");
+  setExamples(*batch,
+              {"rotkey batch resample -j 4 --fps 30 --tolerance 0.1 --to glb -o out/ mocap/*.bvh", "rotkey batch convert --to json -o keys/ *.glb"},
+              std::string(kReadsFormats) + "; each input writes FOLDER/<stem>.<ext>.");
   batch->add_option("-j,--jobs", options.jobs, "Parallel workers (default: one per core)")->check(CLI::PositiveNumber);
   batch->require_subcommand(1);
   setupConvert(*batch, options.convert);

@@ -13,6 +13,12 @@
 
 namespace rotkey::cli {
 
+void setExamples(CLI::App& sub, const std::vector<std::string>& examples, const std::string& formats) {
+  std::string text = "Examples:\n";
+  for (const std::string& example : examples) text += "  " + example + "\n";
+  sub.footer(text + formats);
+}
+
 std::string displayName(const std::string& path) { return path == "-" ? "standard input" : path; }
 
 int reportError(const std::string& file, const Status& status) {

@@ -1,8 +1,10 @@
 // What every subcommand shares: messages on stderr, loading inputs, writing outputs.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "rotkey/express.hpp"
 #include "rotkey/io/file.hpp"
@@ -21,6 +23,13 @@ struct CommonOptions {
 
 // "rotkey: error: FILE: WHERE: WHAT" on stderr; returns the exit code of the status.
 int reportError(const std::string& file, const Status& status);
+
+// What the commands read, for their --help.
+inline constexpr const char* kReadsFormats = "Reads keyframe JSON (.json), glTF (.gltf, .glb; meshopt-compressed and quantized too) and BVH (.bvh)";
+
+// A subcommand's --help footer: "Examples:" with one command a line, then `formats` (what it
+// reads and writes).
+void setExamples(CLI::App& sub, const std::vector<std::string>& examples, const std::string& formats);
 // "rotkey: warning: FILE: WHAT", unless quiet.
 void reportWarning(const CommonOptions& common, const std::string& file, const std::string& what);
 // "rotkey: note: ..." (what was done that the user may want to know of), only with -v: by

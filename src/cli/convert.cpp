@@ -14,9 +14,15 @@ namespace rotkey::cli {
 void setupConvert(CLI::App& app, ConvertOptions& options) {
   CLI::App* convert = app.add_subcommand(
       "convert",
-      "Change file format and/or rotation representation without changing what plays.\n"
-      "Example: rotkey convert clip.json -o clip.glb\n"
-      "         rotkey convert model.glb -o clip.json --rotation euler --order ZXY --unit deg");
+      "Change file format and/or rotation representation without changing what plays.");
+  setExamples(*convert,
+              {"rotkey convert clip.json -o clip.glb",
+               "rotkey convert model.glb -o clip.json --rotation euler --order ZXY --unit deg",
+               "rotkey convert blender_keys.json -o walk.glb --into character.glb",
+               "rotkey convert mocap.bvh -o mocap.glb --scale 0.01 --compress"},
+              std::string(kReadsFormats) + "; writes JSON, .gltf and .glb.\n"
+              "Which --rotation, --order and --frame match Blender, Maya, 3ds Max, MotionBuilder, Houdini, Unity, Unreal,\n"
+              "Godot, three.js, BVH and FBX: docs/conventions.md (installed as share/doc/rotkey/docs/conventions.md).");
   convert->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh), or - for standard input")->required();
   convert->add_option("-o,--output", options.output, "Output file (.json, .gltf, .glb), or - for standard output")->required();
   convert->add_option("--from", options.from, "Input format when reading standard input: json, gltf, glb, bvh");

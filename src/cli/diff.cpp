@@ -66,8 +66,9 @@ void setupDiff(CLI::App& app, DiffOptions& options) {
   CLI::App* diff = app.add_subcommand("diff",
                                       "Compare the animations of two files channel by channel (matched by animation, node and path):\n"
                                       "max and RMS error over both key sets and a dense grid. Exit 3 when a limit is exceeded or a\n"
-                                      "channel is missing on one side.\n"
-                                      "Example: rotkey diff reference.glb candidate.glb --max-error 0.1");
+                                      "channel is missing on one side.");
+  setExamples(*diff, {"rotkey diff reference.glb candidate.glb --max-error 0.1", "rotkey diff mocap.bvh mocap.glb"},
+              std::string(kReadsFormats) + ", on either side.");
   diff->add_option("a", options.a, "First file")->required();
   diff->add_option("b", options.b, "Second file")->required();
   diff->add_flag("--json", options.json, "Print JSON instead of a table");

@@ -47,8 +47,9 @@ std::string notes(const ChannelFacts& c) {
 void setupInspect(CLI::App& app, InspectOptions& options) {
   CLI::App* inspect = app.add_subcommand("inspect",
                                          "List animations and channels: interpolation, keys, time range, storage, sign flips,\n"
-                                         "non-unit quaternions, keys 180 deg apart, Euler gimbal-lock proximity.\n"
-                                         "Example: rotkey inspect model.glb --json");
+                                         "non-unit quaternions, keys 180 deg apart, Euler gimbal-lock proximity.");
+  setExamples(*inspect, {"rotkey inspect model.glb", "rotkey inspect mocap.bvh --json", "rotkey convert clip.json -o - --to glb | rotkey inspect - --from glb"},
+              std::string(kReadsFormats) + ".");
   inspect->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh), or - for standard input")->required();
   inspect->add_option("--from", options.from, "Input format when reading standard input");
   inspect->add_flag("--json", options.json, "Print stable JSON instead of a table");

@@ -3,16 +3,9 @@
 #include <clocale>
 #include <iostream>
 
-#include "common.hpp"
+#include "app.hpp"
 #include "rotkey/platform/huge_page_heap.hpp"
 #include "rotkey/platform/memory.hpp"
-#include "batch.hpp"
-#include "convert.hpp"
-#include "diff.hpp"
-#include "inspect.hpp"
-#include "plot.hpp"
-#include "sample.hpp"
-#include "resample.hpp"
 #include "suggest.hpp"
 
 int main(int argc, char** argv) {
@@ -21,30 +14,9 @@ int main(int argc, char** argv) {
   rotkey::platform::keepFreedBlocksForReuse();  // each channel's work allocates and frees a few MB
   using namespace rotkey::cli;
 
-  CLI::App app{"rotkey: orientation keyframes for glTF - read any rotation representation, "
-               "resample with slerp or quaternion splines, write glTF animation channels.",
-               "rotkey"};
-  app.set_version_flag("--version", std::string("rotkey ") + ROTKEY_VERSION);
-  app.require_subcommand(1);
-  CommonOptions common;
-  app.add_flag("-q,--quiet", common.quiet, "Print nothing but errors");
-  app.add_flag("-v,--verbose", common.verbose, "Print notes about what was done");
-  app.fallthrough();
-
-  ConvertOptions convert;
-  setupConvert(app, convert);
-  ResampleArguments resample;
-  setupResample(app, resample);
-  InspectOptions inspect;
-  setupInspect(app, inspect);
-  SampleOptions sample;
-  setupSample(app, sample);
-  DiffOptions diff;
-  setupDiff(app, diff);
-  PlotOptions plot;
-  setupPlot(app, plot);
-  BatchOptions batch;
-  setupBatch(app, batch);
+  CLI::App app{kDescription, "rotkey"};
+  Commands c;
+  setupApp(app, c);
 
   try {
     app.parse(argc, argv);
@@ -61,12 +33,12 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  if (app.got_subcommand("convert")) return runConvert(convert, common);
-  if (app.got_subcommand("resample")) return runResample(resample, common);
-  if (app.got_subcommand("inspect")) return runInspect(inspect, common);
-  if (app.got_subcommand("sample")) return runSample(sample, common);
-  if (app.got_subcommand("diff")) return runDiff(diff, common);
-  if (app.got_subcommand("plot")) return runPlot(plot, common);
-  if (app.got_subcommand("batch")) return runBatch(batch, common, app, argc, argv);
+  if (app.got_subcommand("convert")) return runConvert(c.convert, c.common);
+  if (app.got_subcommand("resample")) return runResample(c.resample, c.common);
+  if (app.got_subcommand("inspect")) return runInspect(c.inspect, c.common);
+  if (app.got_subcommand("sample")) return runSample(c.sample, c.common);
+  if (app.got_subcommand("diff")) return runDiff(c.diff, c.common);
+  if (app.got_subcommand("plot")) return runPlot(c.plot, c.common);
+  if (app.got_subcommand("batch")) return runBatch(c.batch, c.common, app, argc, argv);
   return 1;
 }

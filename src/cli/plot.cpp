@@ -97,8 +97,9 @@ Status svgOutputName(const std::string& path) {
 void setupPlot(CLI::App& app, PlotOptions& options) {
   CLI::App* plot = app.add_subcommand("plot",
                                       "Draw every rotation channel as an SVG: components over time with the keys marked, and the\n"
-                                      "angular speed below.\n"
-                                      "Example: rotkey plot model.glb -o curves.svg --node Hips --rotation euler --order ZXY");
+                                      "angular speed below.");
+  setExamples(*plot, {"rotkey plot model.glb -o curves.svg --node Hips --rotation euler --order ZXY", "rotkey plot mocap.bvh -o hips.svg --node Hips"},
+              std::string(kReadsFormats) + "; writes SVG.");
   plot->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh), or - for standard input")->required();
   plot->add_option("-o,--output", options.output, "Output .svg, or - for standard output")->required();
   plot->add_option("--from", options.from, "Input format when reading standard input");

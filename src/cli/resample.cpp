@@ -364,9 +364,12 @@ void setupResample(CLI::App& app, ResampleArguments& options) {
   CLI::App* resample = app.add_subcommand(
       "resample",
       "Resample every channel onto a grid of times, optionally reducing keys within a tolerance; without\n"
-      "a grid, reduce each channel's own keys in place.\n"
-      "Example: rotkey resample mocap.glb -o clip.glb --fps 30 --method bezier --tolerance 0.1 --report -\n"
-      "Example: rotkey resample walk.glb -o small.glb --tolerance 0.05 --compress");
+      "a grid, reduce each channel's own keys in place.");
+  setExamples(*resample,
+              {"rotkey resample mocap.glb -o clip.glb --fps 30 --method bezier --tolerance 0.1 --report -",
+               "rotkey resample walk.glb -o small.glb --tolerance 0.05 --compress",
+               "rotkey resample walk.glb -o small.glb --tolerance-distance 0.002"},
+              std::string(kReadsFormats) + "; writes JSON, .gltf and .glb.");
   resample->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh), or - for standard input")->required();
   resample->add_option("-o,--output", options.output, "Output file (.json, .gltf, .glb), or - for standard output")->required();
   resample->add_option("--from", options.from, "Input format when reading standard input: json, gltf, glb, bvh");

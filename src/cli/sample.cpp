@@ -22,8 +22,11 @@ std::string numbers(const std::vector<double>& v) {
 void setupSample(CLI::App& app, SampleOptions& options) {
   CLI::App* sample = app.add_subcommand("sample",
                                         "Print the orientation (and translation, scale, weights) of every channel at given times,\n"
-                                        "exactly as the glTF specification plays it.\n"
-                                        "Example: rotkey sample model.glb --at 0,0.5,1 --node Hips --rotation euler --order ZXY --unit deg");
+                                        "exactly as the glTF specification plays it.");
+  setExamples(*sample,
+              {"rotkey sample model.glb --at 0,0.5,1 --node Hips --rotation euler --order ZXY --unit deg",
+               "rotkey sample mocap.bvh --at 1.5 --json"},
+              std::string(kReadsFormats) + ".");
   sample->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh), or - for standard input")->required();
   sample->add_option("--at", options.at, "Times in seconds: T0,T1,...")->required();
   sample->add_option("--from", options.from, "Input format when reading standard input");

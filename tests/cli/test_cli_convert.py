@@ -1,6 +1,7 @@
 """rotkey convert from the command line: happy paths, pipes, and every error by its message."""
 import json
 import os
+import re
 
 import pytest
 
@@ -174,9 +175,9 @@ def test_help_and_version():
     code, stdout, _ = run("--help")
     assert code == 0 and b"convert" in stdout
     code, stdout, _ = run("convert", "--help")
-    assert code == 0 and b"Example: rotkey convert" in stdout
+    assert code == 0 and b"Examples:\n  rotkey convert" in stdout
     code, stdout, _ = run("--version")
-    assert code == 0 and stdout.startswith(b"rotkey ")
+    assert code == 0 and re.fullmatch(rb"rotkey \d+\.\d+\.\d+ \(git ([0-9a-f]{12}(-dirty)?|unknown)\)\n", stdout)
 
 
 def test_a_clip_without_tracks_makes_a_valid_asset_that_reads_back(tmp_path):

@@ -186,3 +186,7 @@ def test_three_js_agrees_in_every_order():
         assert code == 0, err
         assert math.degrees(angle_between(json.loads(played)["tracks"][0]["values"][0], expected)) < 1e-9, order
 
+
+def test_convert_help_points_at_the_conventions():
+    code, out, _ = run("convert", "--help")
+    assert code == 0 and b"docs/conventions.md" in out and re.search(rb"Blender, Maya", out)

@@ -2,6 +2,7 @@
 message and exit code, pipes, batch determinism, the plot screenshot, and the build step."""
 import json
 import os
+import re
 import shutil
 import subprocess
 import xml.etree.ElementTree as ET
@@ -176,6 +177,19 @@ def test_build_step_makefile(tmp_path):
 
 
 @pytest.mark.parametrize("command", ["convert", "resample", "inspect", "sample", "diff", "plot", "batch"])
-def test_every_subcommand_has_help_with_an_example(command):
+def test_every_subcommand_has_help_with_examples_and_formats(command):
+    """Two or more examples, each of this command and with only options --help lists, and what
+    it reads."""
     code, out, _ = run(command, "--help")
-    assert code == 0 and b"Example: rotkey " + command.encode() in out
+    text = out.decode()
+    assert code == 0 and "\nExamples:\n" in text
+    examples = re.findall(r"^  (rotkey .*)$", text.split("\nExamples:\n")[1], re.M)
+    assert len(examples) >= 2
+    helps = [text] + ([run("batch", sub, "--help")[1].decode() for sub in ("convert", "resample")] if command == "batch" else [])
+    listed = {o for h in helps for o in re.findall(r"(?<![\w-])(--?[a-z][\w-]*)", h.split("\nExamples:\n")[0])}
+    for example in examples:
+        line = example.split("|")[-1].strip()  # the rotkey of a pipeline
+        assert line.startswith("rotkey " + command), example
+        for option in re.findall(r"(?<=\s)(--?[a-z][\w-]*)", line):
+            assert option in listed, (example, option)
+    assert "Reads keyframe JSON (.json), glTF (.gltf, .glb" in text
