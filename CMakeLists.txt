@@ -126,6 +126,7 @@ add_library(rotkey_cli STATIC
   src/cli/plot.cpp
   src/cli/batch.cpp
   src/cli/app.cpp
+  src/cli/manual.cpp
   src/cli/version.cpp
 )
 target_link_libraries(rotkey_cli PUBLIC rotkey_io CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
@@ -143,6 +144,23 @@ set_source_files_properties(src/cli/version.cpp PROPERTIES COMPILE_DEFINITIONS "
 
 add_executable(rotkey src/cli/main.cpp)
 target_link_libraries(rotkey PRIVATE rotkey_cli)
+
+# The manual page and the shell completions, made from the same CLI11 definitions as --help.
+add_executable(rotkey_manual tools/manual.cpp)
+target_include_directories(rotkey_manual PRIVATE src)
+target_link_libraries(rotkey_manual PRIVATE rotkey_cli)
+set(ROTKEY_SHARE ${PROJECT_BINARY_DIR}/share)
+add_custom_command(
+  OUTPUT ${ROTKEY_SHARE}/rotkey.1.gz ${ROTKEY_SHARE}/rotkey.1 ${ROTKEY_SHARE}/rotkey.bash ${ROTKEY_SHARE}/_rotkey ${ROTKEY_SHARE}/changelog.gz
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ROTKEY_SHARE}
+  COMMAND rotkey_manual ${ROTKEY_SHARE}/rotkey.1 ${ROTKEY_SHARE}/rotkey.bash ${ROTKEY_SHARE}/_rotkey
+  COMMAND gzip -9 -n -c ${ROTKEY_SHARE}/rotkey.1 > ${ROTKEY_SHARE}/rotkey.1.gz
+  COMMAND gzip -9 -n -c ${PROJECT_SOURCE_DIR}/packaging/changelog > ${ROTKEY_SHARE}/changelog.gz
+  DEPENDS rotkey_manual ${PROJECT_SOURCE_DIR}/packaging/changelog
+  COMMENT "Writing the manual page and the shell completions")
+add_custom_target(rotkey_share ALL DEPENDS ${ROTKEY_SHARE}/rotkey.1.gz ${ROTKEY_SHARE}/rotkey.bash ${ROTKEY_SHARE}/_rotkey ${ROTKEY_SHARE}/changelog.gz)
+
+include(cmake/install.cmake)
 
 if(ROTKEY_FUZZ)
   add_subdirectory(fuzz)

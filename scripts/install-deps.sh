@@ -5,7 +5,8 @@
 #                                    Chromium (for the plot screenshot) and the Khronos
 #                                    glTF-Validator, meshoptimizer's decoder, gltfpack 1.3, three.js and
 #                                    glTF-Transform's CLI (npm), into
-#                                    tests/validator/, and gltfpack (Debian)
+#                                    tests/validator/, and gltfpack, dpkg-dev, lintian, man-db
+#                                    and zsh (Debian)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -17,6 +18,9 @@ packages=(cmake ninja-build g++ pkg-config libtinygltf-dev libglm-dev libcli11-d
 if $want_tests; then
   # gltfpack: the referee of the benchmark (bench/run.py) and of compact output.
   packages+=(python3-pip nodejs npm chromium time clang-14 libclang-rt-14-dev gltfpack)
+  # The installation and the Debian package (tests/install): cpack's Depends (dpkg-shlibdeps,
+  # file), lintian, man and zsh.
+  packages+=(dpkg-dev file lintian man-db zsh)
 fi
 
 missing=()

@@ -38,3 +38,7 @@ endforeach()
 # The benchmark's smallest size, once: the driver and generator keep working (no timings checked).
 add_test(NAME bench_smoke COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/run.py --sizes small --runs 1
          --work ${CMAKE_CURRENT_BINARY_DIR}/bench --rotkey $<TARGET_FILE:rotkey>)
+
+# The installation and the Debian package, from this build.
+add_test(NAME test_install COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.py)
+set_tests_properties(test_install PROPERTIES ENVIRONMENT "${ROTKEY_TEST_ENV};ROTKEY_BUILD_DIR=${PROJECT_BINARY_DIR};ROTKEY_SANITIZE=${ROTKEY_SANITIZE}")
