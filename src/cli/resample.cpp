@@ -1,8 +1,9 @@
 #include "resample.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <atomic>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <thread>
 
@@ -254,6 +255,14 @@ std::unique_ptr<io::GltfStreamWriter> gltfWriter(const ResampleArguments& args, 
   return std::make_unique<io::GltfStreamWriter>(std::move(input.asset), options, shapes, times);
 }
 
+// How close the refinement could put keys: kMinRefineSeconds, or for glTF output the spacing of
+// float32 times at the end of the grid, where it is coarser (30 us at 400 s).
+double closestKeys(const std::vector<double>& grid, bool float32) {
+  if (!float32 || grid.empty()) return kMinRefineSeconds;
+  const float end = static_cast<float>(std::fabs(grid.back()));
+  return std::max(kMinRefineSeconds, static_cast<double>(std::nextafter(end, std::numeric_limits<float>::infinity()) - end));
+}
+
 // A tolerance the refinement could not meet fails the run, and nothing is written.
 // `given`: --tolerance, which a track's tolerance below it was not (its --tolerance-distance share was).
 Status checkTolerancesMet(const std::vector<Track>& tracks, const std::vector<ResampledTrack>& results, const ChannelWork& work,
@@ -267,11 +276,12 @@ Status checkTolerancesMet(const std::vector<Track>& tracks, const std::vector<Re
     const double tolerance = work.of(n).tolerance_rad.value_or(0);
     if (results[n].report.unmet_error_rad > 0) {
       const bool share = !given || tolerance < *given;
+      const double closest = closestKeys(work.grids.of(n), work.of(n).float32_times);
       return {Code::kUnmet, channelName(tracks[n]),
               (share ? "its share of --tolerance-distance, " + formatNumberShort(tolerance * 180 / kPi) + " deg," : "the tolerance of " + formatNumberShort(tolerance * 180 / kPi) + " deg") +
-                  " cannot be met: the error reaches " +
-                  formatNumberShort(results[n].report.unmet_error_rad * 180 / kPi) + " deg with keys " + formatNumberShort(kMinRefineSeconds * 1e6) +
-                  " us apart"};
+                  " cannot be met: the error reaches " + formatNumberShort(results[n].report.unmet_error_rad * 180 / kPi) + " deg with keys " +
+                  formatNumberShort(closest * 1e6) + " us apart" +
+                  (closest > kMinRefineSeconds ? " (float32 times are no closer at " + formatNumberShort(work.grids.of(n).back()) + " s)" : "")};
     }
   }
   return Status::success();

@@ -371,6 +371,13 @@ def test_a_report_changes_nothing_written_and_an_unmet_tolerance_fails_with_or_w
     assert messages[0].startswith("rotkey: error: " + str(clip) + ': "J" rotation: the tolerance of 0.1 deg cannot be met: the error reaches ')
     assert messages[0].rstrip().endswith("deg with keys 10 us apart")
     assert float(messages[0].split("reaches ")[1].split(" deg")[0]) > 1
+    # 600 s into a clip, float32 times are 61 us apart: the message says so, not 10 us.
+    late = dict(euler, times=[t + 600 for t in euler["times"]])
+    late["times"][2] = 601 + 1.5e-4
+    code, _, err = run("resample", write_json(tmp_path / "late.json", {"version": 1, "tracks": [late]}), "-o", tmp_path / "late.glb",
+                       "--fps", "30", "--tolerance", "0.1")
+    assert code == 3, err
+    assert err.rstrip().endswith("deg with keys 61.0352 us apart (float32 times are no closer at 602 s)"), err
 
 
 def test_step_channels_get_a_key_at_each_transition_and_meet_the_tolerance(tmp_path):
