@@ -68,10 +68,12 @@ add_library(rotkey_core STATIC
   src/core/express.cpp
   src/core/reduce.cpp
   src/core/chain_check_points.cpp
+  src/core/hermite_fit.cpp
   src/core/resample.cpp
   src/core/track_stats.cpp
   src/core/value_error.cpp
   src/core/value_reduce.cpp
+  src/core/value_fit.cpp
   src/core/resample_values.cpp
   src/core/world_error.cpp
 )

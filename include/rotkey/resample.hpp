@@ -71,6 +71,13 @@ struct ResampleOptions {
   // shows of the stored keys. Translation, scale and weights channels whose values are all
   // equal then keep only their first and last keys.
   std::optional<RotationStorage> storage;
+  // Write glTF CUBICSPLINE instead of LINEAR (step stays step): rotations fitted by
+  // hermite_fit.hpp, within tolerance_rad at every instant of the specification's playback;
+  // translations and scales under tolerance_distance by value_fit.hpp (without it they stay
+  // LINEAR as sampled: a Hermite through every key would only triple them; weights likewise, as
+  // they are not reduced). Not with `storage` (normalised integers cannot hold tangents, which
+  // are per second).
+  bool cubic_spline = false;
 };
 
 // Rounds times to the float32 values glTF will store. A curve turning fast samples visibly
@@ -97,6 +104,9 @@ struct ResampleReport {
   // With tolerance_distance not met (a cubic input whose grid could not be made dense enough):
   // the distance reached; else 0.
   double unmet_distance = 0;
+  // CUBICSPLINE rotations: the keys the fit chose from (the grid, with the keys LINEAR's
+  // refinement inserted); else 0.
+  size_t candidate_keys = 0;
   int sign_flips_fixed = 0;  // input keys whose sign disagreed with the previous key
   int segments_split = 0;    // grid segments split because the curve turned >= 179° in them
   Warnings warnings;  // what changes what the user gets
@@ -118,9 +128,9 @@ struct ResampledTrack {
 // sampled with their own interpolation and written linear (step stays step), reduced within
 // tolerance_distance, and measured whenever it is given.
 ResampledTrack resampleTrack(const Track& track, const std::vector<double>& grid, const ResampleOptions& options);
-// The track resampleTrack makes of `track` with `method`, without keys: what a writer needs of
-// it before the keys are made.
-Track resampledTrackWithoutKeys(const Track& track, std::optional<Interpolation> method);
+// The track resampleTrack makes of `track` with `options`, without keys: what a writer needs
+// of it before the keys are made.
+Track resampledTrackWithoutKeys(const Track& track, const ResampleOptions& options);
 // The same for a track done with once resampled: its rotations become the curve's keys, made
 // sign-continuous where they are instead of in a copy. `track` keeps its other members and
 // loses its rotations. `continuous_signs`: given when a reader made the (LINEAR or STEP)

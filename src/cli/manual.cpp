@@ -58,6 +58,7 @@ const std::map<std::string, std::string>& valueChoices() {
       {"--frame", "intrinsic extrinsic"},
       {"--unit", "deg rad"},
       {"--method", "step slerp nlerp bezier squad source"},
+      {"--output-interpolation", "linear cubicspline"},
   };
   return choices;
 }

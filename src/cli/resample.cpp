@@ -211,6 +211,14 @@ Result<ResampleRequest> parseRequest(const ResampleArguments& args) {
   if ((args.quantize || args.compress) && !request.options.float32_times) {
     return usage(std::string(args.compress ? "--compress" : "--quantize") + " is for glTF output; JSON keeps every number");
   }
+  if (args.output_interpolation != "linear" && args.output_interpolation != "cubicspline") {
+    return usage("--output-interpolation " + args.output_interpolation + ": use linear or cubicspline");
+  }
+  request.options.cubic_spline = args.output_interpolation == "cubicspline";
+  if (request.options.cubic_spline && (args.quantize || args.compress)) {
+    return usage(std::string(args.compress ? "--compress" : "--quantize") +
+                 " stores normalised 16-bit integers, which cannot hold CUBICSPLINE tangents (per second): use one or the other");
+  }
   request.options.storage = io::rotationStorage(gltfOutputOf(args, request.output_format));
   Result<RotationChoice> choice = parseRotationOptions(args.rotation, args.order, args.frame, args.unit);
   if (!choice.ok()) return choice.status();
@@ -240,8 +248,9 @@ Result<std::map<std::string, io::SharedGltfTimes>> float32Grids(std::map<std::st
 
 // The glTF writer for the resampled tracks: planned from them as they would be with one key a
 // grid time, so that a big output is written while the channels are done.
-std::unique_ptr<io::GltfStreamWriter> gltfWriter(const ResampleArguments& args, const ResampleRequest& request, LoadedInput& input, const Grids& grids,
-                                                 const std::map<std::string, io::SharedGltfTimes>& shared_times) {
+// `work_options`: one for every track, or one for all.
+std::unique_ptr<io::GltfStreamWriter> gltfWriter(const ResampleArguments& args, const ResampleRequest& request, const std::vector<ResampleOptions>& work_options,
+                                                 LoadedInput& input, const Grids& grids, const std::map<std::string, io::SharedGltfTimes>& shared_times) {
   const io::GltfWriteOptions options = gltfOutputOf(args, request.output_format);
   const std::vector<Track>& tracks = input.clip.tracks;
   // --method source is written after the channels, as when writing ahead was first measured.
@@ -249,7 +258,7 @@ std::unique_ptr<io::GltfStreamWriter> gltfWriter(const ResampleArguments& args, 
   Clip shapes;
   std::vector<std::shared_ptr<const std::vector<float>>> times;
   for (size_t n = 0; n < tracks.size(); ++n) {
-    shapes.tracks.push_back(resampledTrackWithoutKeys(tracks[n], request.options.method));
+    shapes.tracks.push_back(resampledTrackWithoutKeys(tracks[n], work_options.size() == 1 ? work_options[0] : work_options[n]));
     times.push_back(shared_times.at(grids.key_of_track[n]).floats);
   }
   return std::make_unique<io::GltfStreamWriter>(std::move(input.asset), options, shapes, times);
@@ -368,6 +377,19 @@ void reportWriting(const ResampleArguments& args, const CommonOptions& common, c
   }
 }
 
+// -v with CUBICSPLINE output: a key stores three values, so where the fit keeps more than a
+// third of the keys it chose from (which LINEAR playback of all of them already meets), LINEAR
+// would likely store less: noisy motion (120 Hz mocap) and chains of arcs pay least.
+void adviseOnCubicSpline(const CommonOptions& common, const std::string& input_name, const std::vector<ResampledTrack>& results) {
+  size_t kept = 0, candidates = 0;
+  for (const ResampledTrack& r : results) kept += r.report.candidate_keys > 0 ? r.report.keys_out : 0, candidates += r.report.candidate_keys;
+  if (candidates == 0) return;
+  const double share = static_cast<double>(kept) / static_cast<double>(candidates);
+  reportVerbose(common, input_name + ": CUBICSPLINE keeps " + std::to_string(kept) + " rotation keys of " + std::to_string(candidates) + " (" +
+                            formatNumberShort(std::round(share * 1000) / 10) + "%)" +
+                            (share > 1.0 / 3 ? "; a key stores three values, so LINEAR likely stores less here: compare --output-interpolation linear" : ""));
+}
+
 }  // namespace
 
 void setupResample(CLI::App& app, ResampleArguments& options) {
@@ -411,6 +433,8 @@ void setupResample(CLI::App& app, ResampleArguments& options) {
   resample->add_option("--unit", options.unit, "Angle unit of JSON output: deg or rad");
   resample->add_option("--threads", options.threads, "Channels resampled in parallel (default: one per core; output is the same for any)")
       ->check(CLI::PositiveNumber);
+  resample->add_option("--output-interpolation", options.output_interpolation,
+                       "glTF sampler to write: linear, or cubicspline (keys with tangents, fitted within the tolerances; step stays step)");
   resample->add_flag("--embed", options.embed, "For .gltf output: buffers as data: URIs instead of a .bin file");
   resample->add_flag("--quantize", options.quantize,
                      "glTF output: rotations (and weights in [-1, 1]) as normalised 16-bit integers; --tolerance and the report include the rounding");
@@ -455,7 +479,7 @@ int runResample(const ResampleArguments& args, const CommonOptions& common) {
     Result<std::map<std::string, io::SharedGltfTimes>> encoded = float32Grids(grids.by_key, uniform, names);
     if (!encoded.ok()) return reportError(input_name, encoded.status());
     shared_times = std::move(encoded).value();
-    writer = gltfWriter(args, request, input, grids, shared_times);
+    writer = gltfWriter(args, request, options, input, grids, shared_times);
   }
 
   // Channels are independent: workers take them in turn, results land by index, so the output
@@ -475,6 +499,8 @@ int runResample(const ResampleArguments& args, const CommonOptions& common) {
     reportVerbose(common, input_name + ": the node that may stray most is " + world->worst_node + ", by at most " + formatNumberShort(world->worst) +
                               " (--tolerance-distance " + formatNumberShort(args.tolerance_distance) + ")");
   }
+
+  if (request.options.cubic_spline) adviseOnCubicSpline(common, input_name, results);
 
   Clip output;
   std::vector<ChannelReport> reports;

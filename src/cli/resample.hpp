@@ -23,6 +23,7 @@ struct ResampleArguments {
   bool embed = false;
   bool quantize = false;  // --quantize
   bool compress = false;  // --compress (implies quantize)
+  std::string output_interpolation = "linear";  // --output-interpolation linear|cubicspline
   int threads = 0;  // 0: one per core
   bool allow_outside_paths = false;
   double scale = 1.0;   // --scale, for BVH input

@@ -11,6 +11,7 @@
 #include "rotkey/chain_check_points.hpp"
 #include "rotkey/check_spacing.hpp"
 #include "rotkey/chord.hpp"
+#include "rotkey/hermite_fit.hpp"
 #include "rotkey/key_snap.hpp"
 #include "rotkey/number_format.hpp"
 #include "rotkey/reduce.hpp"
@@ -952,6 +953,31 @@ void keepEveryKeyIfSmaller(const KeySequence& dense, const CheckPoints& checks, 
   }
 }
 
+// CUBICSPLINE output (ResampleOptions::cubic_spline): the dense keys with the curve's tangents,
+// reduced within the tolerance by fitHermite and measured by its bound.
+void fitCubicSpline(CurveSampler& curve, const KeySequence& dense, const CheckPoints& checks, double excess, CheckPlacement placement,
+                    const ResampleOptions& options, const Track& track, ResampledTrack& out) {
+  HermiteFitOptions fit_options;
+  fit_options.tolerance_rad = options.tolerance_rad.value_or(0);
+  fit_options.arcs_between_points = piecewiseGeodesic(curve);
+  fit_options.curve_excess = excess;
+  fit_options.slack = placement.slack;
+  fit_options.float32 = options.float32_times;
+  fit_options.measure = options.measure;
+  HermiteFit fit = fitHermite(curve, dense, checks, fit_options);
+  Track& result = out.track;
+  result = resampledTrackWithoutKeys(track, options);
+  result.times = std::move(fit.times);
+  result.rotations = std::move(fit.values);
+  result.rotation_in_tangents = std::move(fit.in_tangents);
+  result.rotation_out_tangents = std::move(fit.out_tangents);
+  ResampleReport& report = out.report;
+  report.keys_out = result.keyCount();
+  report.candidate_keys = dense.times.size();
+  if (options.tolerance_rad && fit.max_error_rad > *options.tolerance_rad) report.unmet_error_rad = fit.max_error_rad;
+  if (options.measure) report.max_error_rad = fit.max_error_rad, report.rms_error_rad = fit.rms_error_rad;
+}
+
 // `rotations`: the track's (its own are not read).
 // `continuous_signs`: see resampleTrack.
 ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations, const std::vector<double>& grid, const ResampleOptions& requested,
@@ -1009,7 +1035,12 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   // Gather the check points.
   const bool measuring = options.measure || options.tolerance_rad.has_value();
   CheckPoints checks;
-  if (measuring) checks = gatherCheckPoints(curve, dense, std::move(accepted), placement, &excess);
+  if (measuring || (options.cubic_spline && !step)) checks = gatherCheckPoints(curve, dense, std::move(accepted), placement, &excess);
+  if (options.cubic_spline && !step) {
+    assert(!options.storage && "CUBICSPLINE tangents are stored as float32");
+    fitCubicSpline(curve, dense, checks, excess, placement, options, track, out);
+    return out;
+  }
 
   // Reduce.
   std::optional<ErrorSums> errors;  // where the reduction measured them
@@ -1017,7 +1048,7 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
 
   // Measure: what a glTF player will show, against the intended curve at every dense key and
   // every check point.
-  Track result = resampledTrackWithoutKeys(track, options.method);  // step or slerp, as `step` says
+  Track result = resampledTrackWithoutKeys(track, options);  // step or slerp, as `step` says
   result.times = std::move(keys.times);
   result.rotations = std::move(keys.values);
   if (storage.precision != 0) report.storage_precision = storage.precision;
@@ -1052,15 +1083,18 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
 
 }  // namespace
 
-Track resampledTrackWithoutKeys(const Track& track, std::optional<Interpolation> method) {
+Track resampledTrackWithoutKeys(const Track& track, const ResampleOptions& options) {
   Track shape = emptyLike(track);
+  const std::optional<Interpolation> method = options.method;
   if (track.path == Path::kRotation) {
     shape.format = RotationFormat{Representation::kQuaternion, {}};
-    shape.interpolation = interpolationOf(method, track) == Interpolation::kStep ? Interpolation::kStep : Interpolation::kSlerp;
+    const Interpolation played = options.cubic_spline ? Interpolation::kCubicSpline : Interpolation::kSlerp;
+    shape.interpolation = interpolationOf(method, track) == Interpolation::kStep ? Interpolation::kStep : played;
   } else {
     // Values are sampled with their own interpolation and written linear; step stays step.
     const bool step = method == Interpolation::kStep || track.interpolation == Interpolation::kStep;
-    shape.interpolation = step ? Interpolation::kStep : Interpolation::kLinear;
+    const bool cubic = options.cubic_spline && options.tolerance_distance && track.path != Path::kWeights;
+    shape.interpolation = step ? Interpolation::kStep : cubic ? Interpolation::kCubicSpline : Interpolation::kLinear;
   }
   return shape;
 }

@@ -6,6 +6,7 @@
 #include "rotkey/key_snap.hpp"
 #include "rotkey/snorm16.hpp"
 #include "rotkey/value_error.hpp"
+#include "rotkey/value_fit.hpp"
 #include "rotkey/value_reduce.hpp"
 
 namespace rotkey {
@@ -27,6 +28,9 @@ Track played(const Track& t, const ResampleOptions& options) {
   if (!options.float32_times) return out;
   const bool shorts = options.storage && weightsFitSnorm16(t);
   for (double& v : out.values) v = shorts ? fromSnorm16(snorm16(v)) : static_cast<double>(static_cast<float>(v));
+  for (std::vector<double>* tangents : {&out.in_tangents, &out.out_tangents}) {
+    for (double& v : *tangents) v = static_cast<double>(static_cast<float>(v));
+  }
   return out;
 }
 
@@ -97,8 +101,10 @@ ResampledTrack resampleValues(const Track& track, const std::vector<double>& gri
   ResampledTrack out;
   Track intended = track;
   if (options.method == Interpolation::kStep) intended.interpolation = Interpolation::kStep;
-  out.track = resampledTrackWithoutKeys(track, options.method);
+  out.track = resampledTrackWithoutKeys(track, options);
   Track& t = out.track;
+  const bool cubic = t.interpolation == Interpolation::kCubicSpline;
+  t.interpolation = cubic ? Interpolation::kLinear : t.interpolation;  // until the fit gives the keys tangents
   sampleAt(intended, grid, t);
   // Compact storage: a channel that holds still plays the same from its two ends, and its two
   // keys share the times of every other channel that does.
@@ -108,7 +114,13 @@ ResampledTrack resampleValues(const Track& track, const std::vector<double>& gri
   }
   const bool reducing = options.tolerance_distance && track.path != Path::kWeights;
   if (options.measure || reducing) snapKeysToGrid(grid, intended);
-  if (reducing) reduceWithin(intended, *options.tolerance_distance, options, t);
+  if (cubic) {
+    // The candidates: the grid, with the input's corners (and more) where it alone strays.
+    densify(intended, *options.tolerance_distance / 2, options, t);
+    fitValueHermite(intended, *options.tolerance_distance, options.float32_times, t);
+  } else if (reducing) {
+    reduceWithin(intended, *options.tolerance_distance, options, t);
+  }
   out.report.keys_in = track.keyCount();
   out.report.keys_out = t.times.size();
   if (options.measure || reducing) {
