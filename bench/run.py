@@ -112,6 +112,11 @@ def cases(rotkey, work, size, chain):
     # Bézier is not a chain of arcs: its refinement checks several points an interval.
     yield "rotkey bezier tolerance 0.1", [rotkey, "resample", source, "-o", out("rotkey-bezier-tol"), "--fps", "60", "--method", "bezier",
                                           "--tolerance", "0.1"], None
+    # CUBICSPLINE keys fitted within the same tolerance of the slerp and the Bézier curve.
+    yield "rotkey cubicspline tol 0.1", [rotkey, "resample", source, "-o", out("rotkey-cubic-tol"), "--fps", "60", "--tolerance", "0.1",
+                                         "--output-interpolation", "cubicspline"], None
+    yield "rotkey bezier cubicspline tol 0.1", [rotkey, "resample", source, "-o", out("rotkey-bezier-cubic-tol"), "--fps", "60", "--method", "bezier",
+                                                "--tolerance", "0.1", "--output-interpolation", "cubicspline"], None
     # Compressed (EXT_meshopt_compression): the same tolerance held for what a player decodes.
     yield "rotkey tolerance 0.1 --compress", [rotkey, "resample", source, "-o", out("rotkey-tol-cc"), "--fps", "60", "--tolerance", "0.1",
                                               "--compress"], None
@@ -138,7 +143,7 @@ def main():
     args = parser.parse_args()
     os.makedirs(args.work, exist_ok=True)
 
-    print(f"{'size':12} {'tool':26} {'wall s':>8} {'peak MB':>8} {'Mkeys/s':>8} {'x rotkey time':>13} {'x rotkey mem':>12} {'max error rad':>13}")
+    print(f"{'size':12} {'tool':33} {'wall s':>8} {'peak MB':>8} {'Mkeys/s':>8} {'x rotkey time':>13} {'x rotkey mem':>12} {'max error rad':>13}")
     for size in args.sizes.split(","):
         channels, keys = SIZES[size]
         name = size + ("-chain" if args.chain else "")
@@ -161,7 +166,7 @@ def main():
         for label, _, output in todo:
             wall, peak = statistics.median(walls[label]), statistics.median(peaks[label])
             error = "unmet: exit 3" if label in unmet else f"{max_error_rad(source, output):.2e}" if output else ""
-            print(f"{name:12} {label:26} {wall:8.3f} {peak / 2**20:8.1f} {channels * keys / wall / 1e6:8.1f} "
+            print(f"{name:12} {label:33} {wall:8.3f} {peak / 2**20:8.1f} {channels * keys / wall / 1e6:8.1f} "
                   f"{wall / base_wall:13.2f} {peak / base_peak:12.2f} {error:>13}", flush=True)
 
 
