@@ -226,6 +226,10 @@ Result<ResampleRequest> parseRequest(const ResampleArguments& args) {
   if (request.options.float32_times && request.rotation.format && request.rotation.format->representation != Representation::kQuaternion) {
     return usage("glTF stores quaternions; --rotation " + args.rotation + " is for JSON output");
   }
+  const bool json_quaternions = request.rotation.format && request.rotation.format->representation == Representation::kQuaternion;
+  if (request.options.cubic_spline && !request.options.float32_times && !json_quaternions) {
+    return usage("--output-interpolation cubicspline with JSON output needs --rotation quaternion: its tangents are quaternions");
+  }
   return request;
 }
 

@@ -163,6 +163,26 @@ def test_without_a_tolerance_every_grid_time_is_a_key(tmp_path):
         assert c["values"].shape[1] == (3 if c["path"] == "rotation" else 1)  # in-tangent, value, out-tangent
 
 
+def test_json_output_keeps_quaternion_tangents(tmp_path):
+    """JSON cubicspline tracks (schema version 1) carry keys and tangents as quaternions, and
+    rotkey sample of them (read back) stays within the tolerance of the input, densely."""
+    out = tmp_path / "out.json"
+    code, _, err = run("resample", CESIUM_MAN, "-o", out, "--fps", "30", "--tolerance", "0.1", "--output-interpolation", "cubicspline",
+                       "--rotation", "quaternion")
+    assert code == 0, err
+    tracks = [t for t in json.load(open(out))["tracks"] if "rotation" in t]
+    assert tracks and {t["interpolation"] for t in tracks} == {"cubicspline"}
+    asset = Asset(CESIUM_MAN)
+    inputs = {asset.doc["nodes"][c["node"]]["name"]: c for c in asset.channels() if c["path"] == "rotation"}
+    ts = np.linspace(0, 2, 1201)
+    code, sampled, err = run("sample", out, "--at", ",".join(repr(float(t)) for t in ts), "--json")
+    assert code == 0, err
+    played = {t["target"]: np.array(t["values"]) for t in json.loads(sampled)["tracks"] if t["path"] == "rotation"}
+    assert played.keys() == inputs.keys()
+    worst = max(np.degrees(rotation_angles(played[k], sample_many(inputs[k], ts))).max() for k in played)
+    assert worst <= 0.1 + 1e-6
+
+
 def test_step_stays_step(tmp_path):
     out, _ = resample(tmp_path, CESIUM_MAN, "--fps", "30", "--method", "step", "--output-interpolation", "cubicspline")
     assert {c["interpolation"] for c in Asset(str(out)).channels() if c["path"] == "rotation"} == {"STEP"}
@@ -174,7 +194,7 @@ def test_step_stays_step(tmp_path):
      "rotkey: error: --compress stores normalised 16-bit integers, which cannot hold CUBICSPLINE tangents (per second): use one or the other"),
 ])
 def test_bad_options_are_usage_errors(tmp_path, options, message):
-    out = tmp_path / "out.glb"
+    out = tmp_path / ("out.json" if "--rotation" in options or "json" in message.lower() else "out.glb")
     code, _, err = run("resample", FOX, "-o", out, "--fps", "30", *options)
     assert code == 1 and err.strip() == message
     assert not out.exists()
