@@ -82,6 +82,24 @@ def test_cubicspline_plays_within_what_the_report_says_of_the_input(tmp_path, na
             assert worst <= report[key]["max_distance"] * (1 + 1e-6) + 1e-9, key
 
 
+def test_the_synthetic_benchmark_plays_within_the_tolerance(tmp_path):
+    """bench/generate.py's medium file (40 channels of 12,000 keys at 120 Hz, holds and 5% of
+    keys sign-flipped) on a 60 fps grid: every rotation within 0.1° of the input at 1000 Hz,
+    and under half of LINEAR's keys."""
+    source = tmp_path / "medium.glb"
+    subprocess.run([sys.executable, os.path.join(SOURCE_DIR, "bench", "generate.py"), "medium", str(source)], check=True)
+    out, report = resample(tmp_path, str(source), "--fps", "60", "--tolerance", "0.1", "--output-interpolation", "cubicspline")
+    _, linear = resample(tmp_path / "linear", str(source), "--fps", "60", "--tolerance", "0.1")
+    inputs = {c["node"]: c for c in Asset(str(source)).channels()}
+    for c in Asset(str(out)).channels():
+        reference = inputs[c["node"]]
+        ts = dense_times(reference["times"], c["times"])
+        worst = np.degrees(rotation_angles(sample_many(c, ts), sample_many(reference, ts)).max())
+        assert worst <= report[(c["name"], c["node"], "rotation")]["max_error_deg"] + 1e-7 <= 0.1 + 1e-7, c["node"]
+    keys = lambda r: sum(c["keys_out"] for c in r.values())  # noqa: E731
+    assert keys(report) < 0.5 * keys(linear), (keys(report), keys(linear))
+
+
 @pytest.mark.parametrize("name", ["Fox", "CesiumMan"])
 def test_bezier_as_cubicspline_keeps_under_two_fifths_of_the_linear_keys_in_fewer_bytes(tmp_path, name):
     """The same smooth curve (Bézier through the input keys) within the same 0.1°: written as
