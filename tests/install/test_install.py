@@ -1,5 +1,5 @@
 """cmake --install into a scratch prefix and the Debian package: the installed rotkey runs and
-says its version and revision; its manual page renders with man; the bash completion completes
+says its version and revision; its manual page renders with man; the bash and zsh completions complete
 subcommands, options and their values; every option of every --help is in the manual page and
 both completions; the .deb holds the files, depends on the libraries rotkey links, unpacks and
 runs, and lintian finds nothing beyond the tags packaging/lintian-explained explains."""
@@ -97,11 +97,36 @@ def test_bash_completes(prefix):
     assert complete(prefix, "rotkey", "resample", "x.glb", "--fps", "") == []
 
 
-def test_zsh_reads_its_completion(prefix):
+def zsh_complete(prefix, *words):
+    """What the zsh completion offers for the last of `words`: the function run as compinit
+    would run it, with words and CURRENT set, and compadd, _describe and _files standing in for
+    zsh's completion widgets (each offers the candidates that start with the word, as they do)."""
+    quoted = " ".join("'" + w.replace("'", "'\\''") + "'" for w in words)
+    script = f"""
+compadd() {{ [[ $1 == -- ]] && shift; local w; for w in "$@"; do [[ $w == "$cur"* ]] && print -r -- $w; done; }}
+_describe() {{ local w; for w in "${{(@P)2}}"; do w=${{w%%:*}}; [[ $w == "$cur"* ]] && print -r -- $w; done; }}
+_files() {{ print -r -- '(files)'; }}
+functions[_rotkey]=$(<{prefix / "share/zsh/site-functions/_rotkey"})
+words=({quoted}); CURRENT={len(words)}
+_rotkey
+"""
+    out = sh("zsh", "-f", "-c", script)
+    assert out.returncode in (0, 1), out.stderr
+    return out.stdout.split()
+
+
+def test_zsh_completes(prefix):
     if not shutil.which("zsh"):
         pytest.skip("zsh is not installed")
     out = sh("zsh", "-n", prefix / "share/zsh/site-functions/_rotkey")
     assert out.returncode == 0, out.stderr
+    assert zsh_complete(prefix, "rotkey", "res") == ["resample"]
+    assert "--tolerance-distance" in zsh_complete(prefix, "rotkey", "resample", "in.glb", "--tol")
+    assert zsh_complete(prefix, "rotkey", "resample", "in.glb", "--output-interpolation", "c") == ["cubicspline"]
+    assert zsh_complete(prefix, "rotkey", "convert", "x.json", "--rotation", "fi") == ["fixed"]
+    assert zsh_complete(prefix, "rotkey", "batch", "re") == ["resample"]
+    assert zsh_complete(prefix, "rotkey", "resample", "-o", "") == ["(files)"]
+    assert zsh_complete(prefix, "rotkey", "resample", "x.glb", "--fps", "") == []
 
 
 @pytest.fixture(scope="module")
