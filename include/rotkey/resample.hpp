@@ -48,6 +48,15 @@ struct RotationStorage {
   std::function<size_t(const Track& keys, int precision, bool with_times)> stored_bytes;
 };
 
+// Translations and scales stored through a lossy filter (--compress, meshopt's EXPONENTIAL):
+// the precisions it offers, the coarsest first, and what a player decodes of vectors of three
+// (three numbers each) at one. Under a distance tolerance, resampling takes the coarsest whose
+// keys stay within a quarter of it and reports it (ResampleReport::storage_precision).
+struct VectorStorage {
+  std::vector<int> precisions;
+  std::function<void(const std::vector<double>&, int, std::vector<double>&)> decoded;
+};
+
 struct ResampleOptions {
   // How to fill between the input keys (kLinear: in the track's own representation, per-angle
   // for Euler keys); none: what the track itself means, its own interpolation.
@@ -71,6 +80,8 @@ struct ResampleOptions {
   // shows of the stored keys. Translation, scale and weights channels whose values are all
   // equal then keep only their first and last keys.
   std::optional<RotationStorage> storage;
+  // How translations and scales will be stored under tolerance_distance, when lossy.
+  std::optional<VectorStorage> vector_storage;
   // Write glTF CUBICSPLINE instead of LINEAR (step stays step): rotations fitted by
   // hermite_fit.hpp, within tolerance_rad at every instant of the specification's playback;
   // translations and scales under tolerance_distance by value_fit.hpp (without it they stay
@@ -93,7 +104,8 @@ struct ResampleReport {
   // a tolerance within it when met), the RMS over the check points.
   double max_error_rad = 0;
   double rms_error_rad = 0;
-  // With ResampleOptions::storage: the precision taken for the track's rotations; else 0.
+  // With ResampleOptions::storage: the precision taken for the track's rotations; with
+  // vector_storage, for a translation's or scale's (0: stored losslessly); else 0.
   int storage_precision = 0;
   // Translation, scale, weights: the same as a distance in the channel's units (value_error.hpp).
   double max_distance = 0;

@@ -220,6 +220,7 @@ Result<ResampleRequest> parseRequest(const ResampleArguments& args) {
                  " stores normalised 16-bit integers, which cannot hold CUBICSPLINE tangents (per second): use one or the other");
   }
   request.options.storage = io::rotationStorage(gltfOutputOf(args, request.output_format));
+  request.options.vector_storage = io::vectorStorage(gltfOutputOf(args, request.output_format));
   Result<RotationChoice> choice = parseRotationOptions(args.rotation, args.order, args.frame, args.unit);
   if (!choice.ok()) return choice.status();
   request.rotation = std::move(choice).value();

@@ -21,11 +21,16 @@ bool holdsStill(const Track& t, bool float32) {
   return true;
 }
 
-// What a player shows of `t`'s values: glTF stores them as float32, and compact storage keeps
-// weights in [-1, 1] as normalised SHORT.
-Track played(const Track& t, const ResampleOptions& options) {
+// What a player shows of `t`'s values: glTF stores them as float32, compact storage keeps
+// weights in [-1, 1] as normalised SHORT, and translations and scales at `bits` of
+// VectorStorage where that is given.
+Track played(const Track& t, const ResampleOptions& options, int bits) {
   Track out = t;
   if (!options.float32_times) return out;
+  if (bits > 0) {
+    options.vector_storage->decoded(t.values, bits, out.values);
+    return out;
+  }
   const bool shorts = options.storage && weightsFitSnorm16(t);
   for (double& v : out.values) v = shorts ? fromSnorm16(snorm16(v)) : static_cast<double>(static_cast<float>(v));
   for (std::vector<double>* tangents : {&out.in_tangents, &out.out_tangents}) {
@@ -45,7 +50,7 @@ void sampleAt(const Track& intended, std::vector<double> times, Track& t) {
 // a linear or step curve's keys inside it (then it plays the curve exactly, up to the storage),
 // a cubic's keys and then the midpoints of every interval, while the keys stay within 16 times
 // the grid's and the input's. Times rounded as stored.
-void densify(const Track& intended, double allowed, const ResampleOptions& options, Track& t) {
+void densify(const Track& intended, double allowed, const ResampleOptions& options, int bits, Track& t) {
   const auto finish = [&](std::vector<double> times) {
     if (options.float32_times) roundToFloat32(times);
     std::sort(times.begin(), times.end());
@@ -53,7 +58,7 @@ void densify(const Track& intended, double allowed, const ResampleOptions& optio
     sampleAt(intended, std::move(times), t);
   };
   const size_t most = 16 * (t.times.size() + intended.times.size());
-  for (int round = 0; valueDistance(played(t, options), intended).max > allowed; ++round) {
+  for (int round = 0; valueDistance(played(t, options, bits), intended).max > allowed; ++round) {
     std::vector<double> times = t.times;
     if (round == 0) {
       for (const double k : intended.times) {
@@ -80,11 +85,11 @@ void snapKeysToGrid(const std::vector<double>& grid, Track& intended) {
 
 // Keys removed while the played output stays within `tolerance` of the intended curve: the
 // kept segments within what the dense keys' own error leaves of it.
-void reduceWithin(const Track& intended, double tolerance, const ResampleOptions& options, Track& t) {
-  densify(intended, tolerance / 2, options, t);
-  const double dense_error = valueDistance(played(t, options), intended).max;
+void reduceWithin(const Track& intended, double tolerance, const ResampleOptions& options, int bits, Track& t) {
+  densify(intended, tolerance / 2, options, bits, t);
+  const double dense_error = valueDistance(played(t, options, bits), intended).max;
   if (!(dense_error < tolerance) || t.times.size() <= 2) return;
-  const Track stored = played(t, options);
+  const Track stored = played(t, options, bits);
   const std::vector<size_t> kept = reduceValueKeys(stored.times, stored.values, t.width, tolerance - dense_error, t.interpolation == Interpolation::kStep);
   std::vector<double> times, values;
   for (const size_t k : kept) {
@@ -93,6 +98,23 @@ void reduceWithin(const Track& intended, double tolerance, const ResampleOptions
   }
   t.times = std::move(times);
   t.values = std::move(values);
+}
+
+// The coarsest precision of VectorStorage whose keys (up to 256 of them, spread over the
+// track) stay within a quarter of `tolerance` of their own; 0 (lossless) where none does.
+int storageBits(const Track& t, double tolerance, const VectorStorage& storage) {
+  const size_t keys = t.keyCount(), step = std::max<size_t>(1, keys / 256);
+  std::vector<double> sample, decoded;
+  for (size_t k = 0; k < keys; k += step) sample.insert(sample.end(), t.values.begin() + 3 * k, t.values.begin() + 3 * k + 3);
+  for (const int bits : storage.precisions) {
+    storage.decoded(sample, bits, decoded);
+    double worst = 0;
+    for (size_t k = 0; k < sample.size(); k += 3) {
+      worst = std::max(worst, std::hypot(decoded[k] - sample[k], decoded[k + 1] - sample[k + 1], decoded[k + 2] - sample[k + 2]));
+    }
+    if (worst <= tolerance / 4) return bits;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -114,17 +136,22 @@ ResampledTrack resampleValues(const Track& track, const std::vector<double>& gri
   }
   const bool reducing = options.tolerance_distance && track.path != Path::kWeights;
   if (options.measure || reducing) snapKeysToGrid(grid, intended);
+  // Lossy storage only under a distance that bounds it, and not for tangents.
+  const int bits = reducing && !cubic && options.vector_storage && options.float32_times && track.path != Path::kWeights
+                       ? storageBits(t, *options.tolerance_distance, *options.vector_storage)
+                       : 0;
   if (cubic) {
     // The candidates: the grid, with the input's corners (and more) where it alone strays.
-    densify(intended, *options.tolerance_distance / 2, options, t);
+    densify(intended, *options.tolerance_distance / 2, options, 0, t);
     fitValueHermite(intended, *options.tolerance_distance, options.float32_times, t);
   } else if (reducing) {
-    reduceWithin(intended, *options.tolerance_distance, options, t);
+    reduceWithin(intended, *options.tolerance_distance, options, bits, t);
   }
+  out.report.storage_precision = bits;
   out.report.keys_in = track.keyCount();
   out.report.keys_out = t.times.size();
   if (options.measure || reducing) {
-    const DistanceError error = valueDistance(played(t, options), intended);
+    const DistanceError error = valueDistance(played(t, options, bits), intended);
     out.report.max_distance = error.max;
     out.report.rms_distance = error.rms;
     if (reducing && error.max > *options.tolerance_distance) out.report.unmet_distance = error.max;

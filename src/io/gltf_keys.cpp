@@ -121,6 +121,14 @@ std::optional<RotationStorage> rotationStorage(const GltfWriteOptions& options) 
   return std::nullopt;
 }
 
+std::optional<VectorStorage> vectorStorage(const GltfWriteOptions& options) {
+  if (!options.compress) return std::nullopt;
+  VectorStorage storage;
+  for (int bits = 8; bits <= 24; ++bits) storage.precisions.push_back(bits);
+  storage.decoded = meshoptExponentialRoundTrip;
+  return storage;
+}
+
 bool storesShorts(const Track& track, const GltfWriteOptions& options) {
   if (!options.quantize_rotations) return false;
   // Weights only where their values fit: a track without them is written as float32.
@@ -148,6 +156,12 @@ Result<GltfKeys> encodeGltfKeys(const Track& track, const SharedGltfTimes* share
     float* p = xyzw.data();
     for (const Quat& q : track.rotations) xyzwFromQuat(q * (1 / quatLength(q)), p), p += 4;
     keys.shorts = filterMeshoptQuaternions(xyzw.data(), track.keyCount(), filter_bits);
+    return keys;
+  }
+  if (filter_bits > 0 && !cubic && (track.path == Path::kTranslation || track.path == Path::kScale)) {
+    keys.filter_bits = filter_bits;
+    const std::vector<float> xyz(track.values.begin(), track.values.end());
+    keys.exponential = filterMeshoptExponential(xyz.data(), track.keyCount(), filter_bits);
     return keys;
   }
   if (shorts && track.path == Path::kWeights) {

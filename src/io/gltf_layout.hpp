@@ -27,6 +27,9 @@ struct GltfKeys {
   // filter_bits, what meshoptimizer's QUATERNION filter makes of them at those bits.
   std::vector<int16_t> shorts;
   int filter_bits = 0;  // with compress; 0 for none
+  // Instead of values, for translations and scales with filter_bits: what meshoptimizer's
+  // EXPONENTIAL filter makes of them, 3 words a key (written with compress only).
+  std::vector<uint32_t> exponential;
   // Instead of either: how many bytes of values the layout leaves room for, to be written into
   // the output file later (SharedBytes::reserved).
   size_t reserved_bytes = 0;

@@ -3,6 +3,7 @@
 #include <meshoptimizer.h>
 
 #include <algorithm>
+#include <cstring>
 
 #include "rotkey/io/xyzw.hpp"
 #include "rotkey/snorm16.hpp"
@@ -152,6 +153,24 @@ void meshoptQuatRoundTrip(const std::vector<Quat>& units, int bits, std::vector<
   for (size_t k = 0; k < units.size(); ++k) {
     const int16_t* c = &played[4 * k];
     decoded[k] = Quat(fromSnorm16(c[3]), fromSnorm16(c[0]), fromSnorm16(c[1]), fromSnorm16(c[2]));
+  }
+}
+
+std::vector<uint32_t> filterMeshoptExponential(const float* xyz, size_t count, int bits) {
+  std::vector<uint32_t> filtered(count * 3);
+  meshopt_encodeFilterExp(filtered.data(), count, 3 * sizeof(float), bits, xyz);
+  return filtered;
+}
+
+void meshoptExponentialRoundTrip(const std::vector<double>& values, int bits, std::vector<double>& decoded) {
+  std::vector<float> floats(values.begin(), values.end());
+  std::vector<uint32_t> played = filterMeshoptExponential(floats.data(), floats.size() / 3, bits);
+  meshopt_decodeFilterExp(played.data(), floats.size() / 3, 3 * sizeof(float));
+  decoded.resize(values.size());
+  for (size_t k = 0; k < played.size(); ++k) {
+    float f;
+    std::memcpy(&f, &played[k], sizeof f);
+    decoded[k] = f;
   }
 }
 

@@ -50,4 +50,14 @@ std::vector<int16_t> filterMeshoptQuaternions(const float* xyzw, size_t count, i
 // player decodes them: what the filter stores of each, exactly (not normalised).
 void meshoptQuatRoundTrip(const std::vector<Quat>& units, int bits, std::vector<Quat>& decoded);
 
+// `count` vectors of three float32 through meshoptimizer's EXPONENTIAL filter with `bits` of
+// mantissa (1 to 24) and an exponent shared by each vector's components: 3 words each, for the
+// vertex codec (stride 12) of a view whose filter is EXPONENTIAL. Elements of any bits share a
+// view (each stores its exponent).
+std::vector<uint32_t> filterMeshoptExponential(const float* xyz, size_t count, int bits);
+
+// Vectors of three (`values`, three numbers a vector) as float32 through the EXPONENTIAL filter
+// at `bits` and back, as a player decodes them, into `decoded`.
+void meshoptExponentialRoundTrip(const std::vector<double>& values, int bits, std::vector<double>& decoded);
+
 }  // namespace rotkey::io

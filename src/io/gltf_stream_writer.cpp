@@ -282,7 +282,9 @@ GltfStreamWriter::~GltfStreamWriter() = default;
 
 Status GltfStreamWriter::put(size_t n, const Track& track, const SharedGltfTimes* shared, int precision) {
   const bool shorts = storesShorts(track, options_);
-  Result<GltfKeys> keys = encodeGltfKeys(track, shared, shorts, shorts && options_.compress ? precision : 0);
+  // Filtered: rotations stored as shorts, and translations and scales at the bits they report.
+  const bool filtered = options_.compress && (shorts || track.path == Path::kTranslation || track.path == Path::kScale);
+  Result<GltfKeys> keys = encodeGltfKeys(track, shared, shorts, filtered ? precision : 0);
   if (!keys.ok()) return keys.status();
   if (ahead_ != nullptr) {
     ahead_->put(n, track, std::move(keys).value());

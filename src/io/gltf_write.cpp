@@ -361,6 +361,8 @@ class Writer {
     return addPackedAccessor(kQuaternionFilter, filtered.data(), filtered.size() / 4, 4 * sizeof(int16_t), "VEC4", true);
   }
   static constexpr const char* kQuaternionFilter = "QUATERNION";
+  // Translations and scales through the EXPONENTIAL filter (3 words a key): float32 as decoded.
+  static constexpr const char* kExponentialFilter = "EXPONENTIAL";
   // Compresses the packed views, on as many threads as there are cores, into the binary.
   void packViews() {
     std::vector<std::vector<unsigned char>> encoded(packed_.size());
@@ -380,7 +382,7 @@ class Writer {
     for (size_t n = 0; n < packed_.size(); ++n) {
       PackedView& p = packed_[n];
       json compression = {{"byteStride", p.stride}, {"mode", "ATTRIBUTES"}, {"count", p.bytes.size() / p.stride}};
-      if (p.kind == kQuaternionFilter) compression["filter"] = kQuaternionFilter;
+      if (p.kind == kQuaternionFilter || p.kind == kExponentialFilter) compression["filter"] = p.kind;
       views_[p.view] = compressedView(p.bytes.size(), std::move(encoded[n]), compression);
       p.bytes = std::vector<unsigned char>();
     }
@@ -536,6 +538,9 @@ class Writer {
           const size_t bytes = keys.value().reserved_bytes;
           output = addFloatAccessor(SharedBytes::reserved(bytes), bytes / (shorts ? 2 : 4), components, type, shorts);
           later_pieces_[track_index] = binary_.lastPiece();
+        } else if (!keys.value().exponential.empty()) {
+          const std::vector<uint32_t>& words = keys.value().exponential;
+          output = addPackedAccessor(kExponentialFilter, words.data(), words.size() / 3, 3 * sizeof(float), "VEC3", false);
         } else if (shorts && keys.value().filter_bits > 0) {
           output = addFilteredQuatAccessor(keys.value().shorts);
         } else if (shorts) {

@@ -11,7 +11,7 @@ from scipy.spatial.transform import Rotation
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from gltf_builder import Builder  # noqa: E402
-from gltf_oracle import Asset  # noqa: E402
+from gltf_oracle import Asset, sample_many  # noqa: E402
 from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, meshopt_decoded, run, validate  # noqa: E402
 from world_fk import bvh_skeleton, deep_chain, dense_times, gltf_skeleton, rest_shells, world_errors  # noqa: E402
 
@@ -114,6 +114,33 @@ def test_translations_are_reduced_and_measured(tmp_path):
     assert translations and max(c["max_distance"] for c in translations) > 0
     assert keys_of(report, "translation") < sum(c["keys_in"] for c in translations)
     check_gltf(CESIUM_MAN, out, report, 0.001)
+
+
+def test_compressed_translations_take_the_exponential_filter_within_their_share(tmp_path):
+    """With --compress, a distance bounds translations and scales, so they are stored through
+    meshopt's EXPONENTIAL filter at the fewest bits that keep a quarter of each channel's share:
+    decoded by meshoptimizer's own JavaScript decoder, each plays within its reported distance
+    of the input, densely, and the whole within the distance."""
+    out = tmp_path / "out.glb"
+    report, _ = resample(CESIUM_MAN, out, "--tolerance-distance", "0.01", "--compress")
+    doc = Asset(str(out)).doc
+    filters = {}
+    for animation in doc["animations"]:
+        for channel in animation["channels"]:
+            view = doc["bufferViews"][doc["accessors"][animation["samplers"][channel["sampler"]]["output"]]["bufferView"]]
+            filters.setdefault(channel["target"]["path"], set()).add(view["extensions"]["EXT_meshopt_compression"].get("filter", "NONE"))
+    assert filters["translation"] == filters["scale"] == {"EXPONENTIAL"} and filters["rotation"] == {"QUATERNION"}
+    decoded = meshopt_decoded(out, tmp_path / "decoded.glb")
+    inputs = {(c["node"], c["path"]): c for c in Asset(CESIUM_MAN).channels()}
+    reported = {(c["node"], c["path"]): c for c in report["channels"]}
+    for c in Asset(str(decoded)).channels():
+        if c["path"] == "rotation":
+            continue
+        reference = inputs[(c["node"], c["path"])]
+        ts = dense_times(reference["times"], c["times"], rate=1000.0)
+        worst = np.linalg.norm(sample_many(c, ts) - sample_many(reference, ts), axis=1).max()
+        assert 0 < worst <= reported[(c["node"], c["path"])]["max_distance"] * (1 + 1e-9), (c["node"], c["path"])
+    check_gltf(CESIUM_MAN, out, report, 0.01)
 
 
 def test_json_tracks_into_a_model(tmp_path):

@@ -94,6 +94,9 @@ Result<std::vector<OutputFile>> writeGltf(const Clip& clip, const GltfAsset* bas
 // precision 16; compress: meshoptimizer's QUATERNION filter at 8 to 16 bits, the precision a
 // resampled track reports going to GltfStreamWriter::put); none for float32.
 std::optional<RotationStorage> rotationStorage(const GltfWriteOptions& options);
+// How the writer stores translations and scales under `options` where a distance bounds them
+// (compress: meshoptimizer's EXPONENTIAL filter at 8 to 24 bits of mantissa); none otherwise.
+std::optional<VectorStorage> vectorStorage(const GltfWriteOptions& options);
 
 // Times several tracks have (an animation's resampling grid), encoded once: `seconds` and
 // their float32 values. The writers share one accessor for them.
