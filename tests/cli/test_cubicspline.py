@@ -228,3 +228,21 @@ def test_verbose_says_where_cubicspline_does_not_pay(tmp_path, method, advised):
     assert code == 0, err
     (line,) = [line for line in err.splitlines() if "CUBICSPLINE keeps" in line]
     assert ("LINEAR likely stores less here" in line) == advised, line
+
+
+def test_diff_and_inspect_agree_with_the_fit(tmp_path):
+    """rotkey's own players of CUBICSPLINE (diff, inspect) see what the fit says: diff of the
+    output against the input at 1000 Hz within each channel's reported error, inspect the keys."""
+    out, report = resample(tmp_path, CESIUM_MAN, "--tolerance", "0.1", "--output-interpolation", "cubicspline")
+    code, listing, err = run("diff", CESIUM_MAN, out, "--fps", "1000", "--max-error", "0.1", "--json")
+    assert code == 0, err
+    names = {n.get("name"): i for i, n in enumerate(Asset(CESIUM_MAN).doc["nodes"])}
+    rows = [c for c in json.loads(listing)["channels"] if c["path"] == "rotation"]
+    assert len(rows) == 19
+    for row in rows:
+        assert row["max_error_deg"] <= report[("", names[row["target"]], "rotation")]["max_error_deg"] + 1e-7, row
+    code, text, err = run("inspect", out, "--json")
+    assert code == 0, err
+    channels = [c for c in json.loads(text)["animations"][0]["channels"] if c["path"] == "rotation"]
+    assert {c["interpolation"] for c in channels} == {"cubicspline"}
+    assert sum(c["keys"] for c in channels) == sum(c["keys_out"] for k, c in report.items() if k[2] == "rotation")
