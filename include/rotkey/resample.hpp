@@ -86,8 +86,8 @@ struct ResampleOptions {
   // hermite_fit.hpp, within tolerance_rad at every instant of the specification's playback;
   // translations and scales under tolerance_distance by value_fit.hpp (without it they stay
   // LINEAR as sampled: a Hermite through every key would only triple them; weights likewise, as
-  // they are not reduced). Not with `storage` (normalised integers cannot hold tangents, which
-  // are per second).
+  // they are not reduced). Rotations then leave `storage` aside: they are stored as float32,
+  // whose tangents, per second, no normalised integer holds.
   bool cubic_spline = false;
 };
 

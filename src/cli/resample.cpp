@@ -215,10 +215,6 @@ Result<ResampleRequest> parseRequest(const ResampleArguments& args) {
     return usage("--output-interpolation " + args.output_interpolation + ": use linear or cubicspline");
   }
   request.options.cubic_spline = args.output_interpolation == "cubicspline";
-  if (request.options.cubic_spline && (args.quantize || args.compress)) {
-    return usage(std::string(args.compress ? "--compress" : "--quantize") +
-                 " stores normalised 16-bit integers, which cannot hold CUBICSPLINE tangents (per second): use one or the other");
-  }
   request.options.storage = io::rotationStorage(gltfOutputOf(args, request.output_format));
   request.options.vector_storage = io::vectorStorage(gltfOutputOf(args, request.output_format));
   Result<RotationChoice> choice = parseRotationOptions(args.rotation, args.order, args.frame, args.unit);

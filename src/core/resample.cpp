@@ -985,7 +985,11 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   // Stored keys may each be off the curve: the keys are chosen within what the storage leaves
   // of the tolerance, and the playback of the stored keys is measured.
   ResampleOptions options = requested;
-  const StoragePlan storage = planStorage(requested, rotations);
+  // CUBICSPLINE rotations are stored as float32 whatever the storage: their tangents are per
+  // second, beyond what normalised integers hold.
+  const bool cubic = requested.cubic_spline && interpolationOf(requested.method, track) != Interpolation::kStep;
+  if (cubic) options.storage.reset();
+  const StoragePlan storage = planStorage(options, rotations);
   if (requested.tolerance_rad && storage.precision != 0) {
     options.tolerance_rad = std::max(*requested.tolerance_rad - 2 * storage.allowance_rad, 0.5 * *requested.tolerance_rad);
   }
@@ -1037,7 +1041,6 @@ ResampledTrack resampleRotations(const Track& track, std::vector<Quat> rotations
   CheckPoints checks;
   if (measuring || (options.cubic_spline && !step)) checks = gatherCheckPoints(curve, dense, std::move(accepted), placement, &excess);
   if (options.cubic_spline && !step) {
-    assert(!options.storage && "CUBICSPLINE tangents are stored as float32");
     fitCubicSpline(curve, dense, checks, excess, placement, options, track, out);
     return out;
   }

@@ -13,7 +13,7 @@ import pytest
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from curve_references import NaiveBezier  # noqa: E402
 from gltf_oracle import Asset, rotation_angles, sample_many  # noqa: E402
-from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, run, validate, write_json  # noqa: E402
+from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, meshopt_decoded, run, validate, write_json  # noqa: E402
 
 FOX = os.path.join(SOURCE_DIR, "tests", "data", "gltf", "bevy", "Fox.glb")
 CESIUM_MAN = os.path.join(SOURCE_DIR, "tests", "data", "gltf", "khronos-sample-assets-2024", "CesiumMan", "CesiumMan.glb")
@@ -201,6 +201,31 @@ def test_json_output_keeps_quaternion_tangents(tmp_path):
     assert worst <= 0.1 + 1e-6
 
 
+def test_compressed_cubicspline_keeps_float32_rotations(tmp_path):
+    """--compress with CUBICSPLINE: rotations (tangents per second, beyond normalised integers)
+    stay float32 through meshopt's lossless codec, and play within the tolerance as decoded by
+    meshoptimizer's own JavaScript decoder."""
+    out, report = resample(tmp_path, FOX, "--tolerance", "0.1", "--output-interpolation", "cubicspline", "--compress")
+    assert_no_new_errors(validate(out)[str(out)], validate(FOX)[FOX])
+    doc = Asset(str(out)).doc
+    for animation in doc["animations"]:
+        for channel in animation["channels"]:
+            if channel["target"]["path"] != "rotation":
+                continue
+            sampler = animation["samplers"][channel["sampler"]]
+            accessor = doc["accessors"][sampler["output"]]
+            assert sampler["interpolation"] == "CUBICSPLINE" and accessor["componentType"] == 5126
+            assert doc["bufferViews"][accessor["bufferView"]]["extensions"]["EXT_meshopt_compression"].get("filter", "NONE") == "NONE"
+    decoded = meshopt_decoded(out, tmp_path / "decoded.glb")
+    inputs = {(c["name"], c["node"]): c for c in Asset(FOX).channels() if c["path"] == "rotation"}
+    for c in Asset(str(decoded)).channels():
+        if c["path"] == "rotation":
+            reference = inputs[(c["name"], c["node"])]
+            ts = dense_times(reference["times"], c["times"])
+            worst = np.degrees(rotation_angles(sample_many(c, ts), sample_many(reference, ts)).max())
+            assert worst <= report[(c["name"], c["node"], "rotation")]["max_error_deg"] + 1e-7 <= 0.1 + 1e-7
+
+
 def test_step_stays_step(tmp_path):
     out, _ = resample(tmp_path, CESIUM_MAN, "--fps", "30", "--method", "step", "--output-interpolation", "cubicspline")
     assert {c["interpolation"] for c in Asset(str(out)).channels() if c["path"] == "rotation"} == {"STEP"}
@@ -208,8 +233,6 @@ def test_step_stays_step(tmp_path):
 
 @pytest.mark.parametrize("options, message", [
     (["--output-interpolation", "bezier"], "rotkey: error: --output-interpolation bezier: use linear or cubicspline"),
-    (["--output-interpolation", "cubicspline", "--compress"],
-     "rotkey: error: --compress stores normalised 16-bit integers, which cannot hold CUBICSPLINE tangents (per second): use one or the other"),
 ])
 def test_bad_options_are_usage_errors(tmp_path, options, message):
     out = tmp_path / ("out.json" if "--rotation" in options or "json" in message.lower() else "out.glb")
