@@ -380,15 +380,18 @@ void reportWriting(const ResampleArguments& args, const CommonOptions& common, c
 
 // -v with CUBICSPLINE output: a key stores three values, so where the fit keeps more than a
 // third of the keys it chose from (which LINEAR playback of all of them already meets), LINEAR
-// would likely store less: noisy motion (120 Hz mocap) and chains of arcs pay least.
-void adviseOnCubicSpline(const CommonOptions& common, const std::string& input_name, const std::vector<ResampledTrack>& results) {
+// would likely store less: noisy motion (120 Hz mocap) and chains of arcs pay least. Quantized,
+// LINEAR's keys take 16 bits a component against CUBICSPLINE's 32: a sixth.
+void adviseOnCubicSpline(const CommonOptions& common, const std::string& input_name, const std::vector<ResampledTrack>& results, bool quantized) {
   size_t kept = 0, candidates = 0;
   for (const ResampledTrack& r : results) kept += r.report.candidate_keys > 0 ? r.report.keys_out : 0, candidates += r.report.candidate_keys;
   if (candidates == 0) return;
   const double share = static_cast<double>(kept) / static_cast<double>(candidates);
   reportVerbose(common, input_name + ": CUBICSPLINE keeps " + std::to_string(kept) + " rotation keys of " + std::to_string(candidates) + " (" +
                             formatNumberShort(std::round(share * 1000) / 10) + "%)" +
-                            (share > 1.0 / 3 ? "; a key stores three values, so LINEAR likely stores less here: compare --output-interpolation linear" : ""));
+                            (share > (quantized ? 1.0 / 6 : 1.0 / 3) ? "; a key stores three values" + std::string(quantized ? " in float32" : "") +
+                                                                            ", so LINEAR likely stores less here: compare --output-interpolation linear"
+                                                                      : ""));
 }
 
 }  // namespace
@@ -501,7 +504,7 @@ int runResample(const ResampleArguments& args, const CommonOptions& common) {
                               " (--tolerance-distance " + formatNumberShort(args.tolerance_distance) + ")");
   }
 
-  if (request.options.cubic_spline) adviseOnCubicSpline(common, input_name, results);
+  if (request.options.cubic_spline) adviseOnCubicSpline(common, input_name, results, args.quantize || args.compress);
 
   Clip output;
   std::vector<ChannelReport> reports;

@@ -241,13 +241,14 @@ def test_bad_options_are_usage_errors(tmp_path, options, message):
     assert not out.exists()
 
 
-@pytest.mark.parametrize("method, advised", [("source", True), ("bezier", False)])
-def test_verbose_says_where_cubicspline_does_not_pay(tmp_path, method, advised):
+@pytest.mark.parametrize("method, compress, advised", [("source", False, True), ("bezier", False, False), ("bezier", True, True)])
+def test_verbose_says_where_cubicspline_does_not_pay(tmp_path, method, compress, advised):
     """Fox's own curve is slerp between its keys, corners at every key: CUBICSPLINE keeps more
     than a third of them and -v says LINEAR likely stores less. Bézier through the same keys is
-    smooth, and it pays."""
+    smooth, and it pays, but not against --compress's 16-bit LINEAR keys."""
     out = tmp_path / "out.glb"
-    code, _, err = run("-v", "resample", FOX, "-o", out, "--tolerance", "0.1", "--method", method, "--output-interpolation", "cubicspline")
+    code, _, err = run("-v", "resample", FOX, "-o", out, "--tolerance", "0.1", "--method", method, "--output-interpolation", "cubicspline",
+                       *(["--compress"] if compress else []))
     assert code == 0, err
     (line,) = [line for line in err.splitlines() if "CUBICSPLINE keeps" in line]
     assert ("LINEAR likely stores less here" in line) == advised, line
