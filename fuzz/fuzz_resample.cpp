@@ -1,6 +1,7 @@
 // libFuzzer target: resampling what the JSON keyframe reader accepts, the core math under hostile
 // numbers (huge and tiny times, half turns, near-zero rotations). The input's last byte picks the
-// method, rate, tolerance and whether the errors are measured, so one corpus covers them all;
+// method, rate, tolerances, LINEAR or CUBICSPLINE output and whether the errors are measured, so
+// one corpus covers them all;
 // grids are capped small to keep each run fast (the CLI refuses grids above kMaxGridTimes).
 #include <cstddef>
 #include <cstdint>
@@ -22,7 +23,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                                                           Interpolation::kBezier, Interpolation::kSquad, Interpolation::kLinear};
   rotkey::ResampleOptions options;
   options.method = kMethods[choice % 7];
-  if (choice & 0x10) options.tolerance_rad = 0.01;
+  if (choice & 0x10) options.tolerance_rad = 0.01, options.tolerance_distance = 0.01;
+  options.cubic_spline = (choice & 0x08) != 0;
   options.float32_times = (choice & 0x20) != 0;
   options.measure = (choice & 0x80) == 0;  // unmeasured, a tolerance's reduction skips some looks
   const double fps = (choice & 0x40) ? 30.0 : 7.0;
