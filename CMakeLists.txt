@@ -127,6 +127,7 @@ add_library(rotkey_cli STATIC
   src/cli/diff.cpp
   src/cli/plot.cpp
   src/cli/batch.cpp
+  src/cli/help.cpp
   src/cli/app.cpp
   src/cli/manual.cpp
   src/cli/version.cpp
@@ -142,6 +143,10 @@ add_custom_target(rotkey_revision
   COMMENT "Looking up the git revision")
 add_dependencies(rotkey_cli rotkey_revision)
 target_include_directories(rotkey_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
+# The conventions guide rotkey help prints, from docs/conventions.md (configured again when it changes).
+file(READ ${PROJECT_SOURCE_DIR}/docs/conventions.md ROTKEY_CONVENTIONS_PAGE)
+configure_file(cmake/conventions.hpp.in ${PROJECT_BINARY_DIR}/generated/rotkey/conventions_page.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/conventions.md)
 set_source_files_properties(src/cli/version.cpp PROPERTIES COMPILE_DEFINITIONS "ROTKEY_VERSION=\"${PROJECT_VERSION}\"")
 
 add_executable(rotkey src/cli/main.cpp)

@@ -15,7 +15,7 @@ void setupApp(CLI::App& app, Commands& commands) {
   app.add_flag("-v,--verbose", commands.common.verbose, "Print notes about what was done");
   app.fallthrough();
   app.footer("Conventions of Blender, Maya, Unity and other packages (which --rotation, --order and --frame): "
-             "docs/conventions.md, installed as share/doc/rotkey/docs/conventions.md (in /usr from the Debian package). Exit codes: 0 done, 1 usage, 2 bad input, "
+             "rotkey help conventions, and docs/conventions.md, installed as share/doc/rotkey/docs/conventions.md (in /usr from the Debian package). Exit codes: 0 done, 1 usage, 2 bad input, "
              "3 a tolerance or --max-error not met, 4 an output that cannot be written.");
   setupConvert(app, commands.convert);
   setupResample(app, commands.resample);
@@ -24,6 +24,7 @@ void setupApp(CLI::App& app, Commands& commands) {
   setupDiff(app, commands.diff);
   setupPlot(app, commands.plot);
   setupBatch(app, commands.batch);
+  setupHelp(app, commands.help);
 }
 
 }  // namespace rotkey::cli

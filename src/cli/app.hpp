@@ -8,6 +8,7 @@
 #include "common.hpp"
 #include "convert.hpp"
 #include "diff.hpp"
+#include "help.hpp"
 #include "inspect.hpp"
 #include "plot.hpp"
 #include "resample.hpp"
@@ -25,6 +26,7 @@ struct Commands {
   DiffOptions diff;
   PlotOptions plot;
   BatchOptions batch;
+  HelpOptions help;
 };
 
 // The description rotkey's App is made with.

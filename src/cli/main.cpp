@@ -40,5 +40,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("diff")) return runDiff(c.diff, c.common);
   if (app.got_subcommand("plot")) return runPlot(c.plot, c.common);
   if (app.got_subcommand("batch")) return runBatch(c.batch, c.common, app, argc, argv);
+  if (app.got_subcommand("help")) return runHelp(c.help, app);
   return 1;
 }

@@ -190,3 +190,19 @@ def test_three_js_agrees_in_every_order():
 def test_convert_help_points_at_the_conventions():
     code, out, _ = run("convert", "--help")
     assert code == 0 and b"docs/conventions.md" in out and re.search(rb"Blender, Maya", out)
+
+
+def test_rotkey_help_gives_each_row_of_the_guide():
+    """rotkey help prints the same table (built in from docs/conventions.md): the short list,
+    and each package's whole row by its name, spelt loosely."""
+    rows = table()
+    code, out, err = run("help", "conventions")
+    assert code == 0, err
+    for package, (rotation, order, values) in rows.items():
+        assert f"{package}: {rotation} {order}, values {values}\n" in out.decode()
+        code, one, err = run("help", package.lower().replace(" ", ""))
+        assert code == 0, err
+        text = one.decode()
+        assert text.startswith(f"package: {package}\n") and f"rotation order: {rotation} {order}\n" in text and f"values: {values}\n" in text
+    code, _, err = run("help", "maya2024")
+    assert code == 1 and err.strip() == "rotkey: error: help maya2024: use conventions or one of " + ", ".join(rows)

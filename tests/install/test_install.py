@@ -31,7 +31,7 @@ def prefix(tmp_path_factory):
 def help_texts(rotkey):
     """Every command path's --help."""
     texts = {"": sh(rotkey, "--help").stdout}
-    for command in ["convert", "resample", "inspect", "sample", "diff", "plot", "batch", "batch convert", "batch resample"]:
+    for command in ["convert", "resample", "inspect", "sample", "diff", "plot", "batch", "batch convert", "batch resample", "help"]:
         texts[command] = sh(rotkey, *command.split(), "--help").stdout
     return texts
 
