@@ -288,7 +288,7 @@ class Fitter {
     }
     out.out_tangents.push_back(Quat(0, 0, 0, 0));
     out.max_error_rad = angleFromChordSquared(worst * worst);
-    out.rms_error_rad = points > 0 ? std::sqrt(sum_squared / static_cast<double>(points)) : 0;
+    out.rms_error_rad = options_.measure && points > 0 ? std::sqrt(sum_squared / static_cast<double>(points)) : 0;
     return out;
   }
 
