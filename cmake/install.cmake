@@ -20,7 +20,7 @@ install(CODE "
 # docs/ keeps its folder, so that the README's links hold.
 install(FILES README.md CHANGELOG.md ${ROTKEY_SHARE}/changelog.gz packaging/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES docs/architecture.md docs/build-step.md docs/cli.md docs/conventions.md docs/format.md docs/keyframes.schema.json
-              docs/numerics.md docs/performance.md
+              docs/numerics.md docs/performance.md docs/safety.md docs/benchmarks.md
         DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 
 set(CPACK_PACKAGE_NAME rotkey)

@@ -43,7 +43,7 @@ def options_in(text):
 
 def test_the_installed_files(prefix):
     for path in ["bin/rotkey", "share/man/man1/rotkey.1.gz", "share/bash-completion/completions/rotkey", "share/zsh/site-functions/_rotkey",
-                 "share/doc/rotkey/README.md", "share/doc/rotkey/docs/conventions.md", "share/doc/rotkey/docs/cli.md", "share/doc/rotkey/changelog.gz", "share/doc/rotkey/CHANGELOG.md"]:
+                 "share/doc/rotkey/README.md", "share/doc/rotkey/docs/conventions.md", "share/doc/rotkey/docs/cli.md", "share/doc/rotkey/docs/safety.md", "share/doc/rotkey/docs/benchmarks.md", "share/doc/rotkey/changelog.gz", "share/doc/rotkey/CHANGELOG.md"]:
         assert (prefix / path).is_file(), path
 
 
