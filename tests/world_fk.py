@@ -61,8 +61,9 @@ def gltf_skeleton(path, ts, animation=0):
 
 
 def parse_bvh(path, scale=1.0):
-    """Joints (name, parent, offset, channels) with End Sites as joints without channels named
-    PARENT_End, the frame time and the motion rows."""
+    """A plain BVH reader: joints (name, parent, offset, channels) with End Sites as joints
+    without channels named PARENT_End, the frame time, and the motion rows: every row after
+    Frame Time, whatever Frames says (as rotkey reads them without --strict)."""
     words = open(path).read().split()
     joints, stack, at = [], [], 0
     while words[at] != "MOTION":
@@ -86,10 +87,10 @@ def parse_bvh(path, scale=1.0):
             at += 2 + count
         else:
             at += 1
-    frames = int(words[at + 2])
-    frame_time = float(words[at + 5])
-    columns = sum(len(j["channels"]) for j in joints)
-    motion = np.array(words[at + 6:at + 6 + frames * columns], float).reshape(frames, columns)
+    frame_time = float(words[words.index("Time:", at) + 1])
+    lines = open(path).read().splitlines()
+    start = [n for n, line in enumerate(lines) if line.strip().startswith("Frame Time")][0] + 1
+    motion = np.array([line.split() for line in lines[start:] if line.strip()], float)
     return joints, frame_time, motion
 
 

@@ -15,42 +15,9 @@ from scipy.spatial.transform import Rotation
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from gltf_oracle import Asset, sample  # noqa: E402
 from rotkey_test_support import ROTKEY, SOURCE_DIR, assert_no_new_errors, run, validate  # noqa: E402
+from world_fk import parse_bvh  # noqa: E402
 
 CLIPS = sorted(glob.glob(os.path.join(SOURCE_DIR, "tests", "data", "bvh", "**", "*.bvh"), recursive=True))
-
-
-def parse_bvh(path):
-    """A plain BVH reader: joints (name, parent, offset, channels) and the motion rows."""
-    tokens = open(path).read().split()
-    joints, stack, at = [], [], 0
-    while tokens[at] != "MOTION":
-        t = tokens[at]
-        if t in ("ROOT", "JOINT"):
-            joints.append(dict(name=tokens[at + 1], parent=stack[-1] if stack else -1, offset=np.zeros(3), channels=[]))
-            at += 2
-        elif t == "End":
-            joints.append(dict(name=joints[stack[-1]]["name"] + "_End", parent=stack[-1], offset=np.zeros(3), channels=[]))
-            at += 2
-        elif t == "{":
-            stack.append(len(joints) - 1)
-            at += 1
-        elif t == "}":
-            stack.pop()
-            at += 1
-        elif t == "OFFSET":
-            joints[stack[-1]]["offset"] = np.array(list(map(float, tokens[at + 1:at + 4])))
-            at += 4
-        elif t == "CHANNELS":
-            n = int(tokens[at + 1])
-            joints[stack[-1]]["channels"] = tokens[at + 2:at + 2 + n]
-            at += 2 + n
-        else:
-            at += 1
-    frame_time = float(tokens[tokens.index("Time:", at) + 1])
-    lines = open(path).read().splitlines()
-    start = [n for n, l in enumerate(lines) if l.strip().startswith("Frame Time")][0] + 1
-    motion = np.array([list(map(float, l.split())) for l in lines[start:] if l.strip()])
-    return joints, frame_time, motion
 
 
 def reference_positions(joints, row, scale=1.0):
