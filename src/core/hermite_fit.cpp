@@ -187,9 +187,8 @@ class Splitter {
     checks_.begin.reserve(n), checks_.times.reserve(checks.times.size()), checks_.values.reserve(checks.values.size());
     for (size_t k = 0; k < n; ++k) {
       const TangentKey key{keys.times[k], keys.values[k], tangents.in[k], tangents.out[k]};
-      if (k == 0 || !std::isfinite(limit_)) {
+      if (k == 0) {
         append(key);
-        if (k + 1 < n && !std::isfinite(limit_)) appendChecks(checks, checks.begin[k], checks.begin[k + 1]);
         continue;
       }
       const TangentKey from = previous_;  // a copy: appending moves previous_
@@ -378,6 +377,8 @@ HermiteFit fitHermite(CurveSampler& curve, const KeySequence& keys, const CheckP
     if (k + 1 < n) tangents.out[k] = curveDerivative(curve, t, keys.values[k], 1e-3 * (keys.times[k + 1] - t));
   }
   const double limit = options.tolerance_rad > 0 ? std::sqrt(chordSquaredFromAngle(options.tolerance_rad)) : std::numeric_limits<double>::infinity();
+  // Without a tolerance every key is kept and nothing is split.
+  if (!std::isfinite(limit)) return Fitter(curve, keys, tangents, checks, options, limit).fit();
   Splitter splitter(curve, options, limit);
   splitter.split(keys, tangents, checks);
   return Fitter(curve, splitter.keys_, splitter.tangents_, splitter.checks_, options, limit).fit();

@@ -74,7 +74,7 @@ double stored(double v, bool float32) { return float32 ? static_cast<double>(sta
 
 }  // namespace
 
-void fitValueHermite(const Track& intended, std::optional<double> tolerance, bool float32, Track& keys) {
+void fitValueHermite(const Track& intended, double tolerance, bool float32, Track& keys) {
   assert(intended.interpolation != Interpolation::kStep);
   const int w = intended.width;
   const size_t n = keys.times.size();
@@ -85,7 +85,7 @@ void fitValueHermite(const Track& intended, std::optional<double> tolerance, boo
     if (k > 0) derivative(intended, keys.times[k], true, &keys.in_tangents[k * w]);
     if (k + 1 < n) derivative(intended, keys.times[k], false, &keys.out_tangents[k * w]);
   }
-  if (!tolerance || n <= 2) return;
+  if (n <= 2) return;
   // The segment from key i to key j as glTF plays it.
   const auto segment = [&](size_t i, size_t j) {
     Track s = emptyLike(keys);
@@ -102,7 +102,7 @@ void fitValueHermite(const Track& intended, std::optional<double> tolerance, boo
     return s;
   };
   const auto within = [&](size_t i, size_t j) {
-    return valueDistance(segment(i, j), clipped(intended, keys.times[i], keys.times[j])).max <= *tolerance;
+    return valueDistance(segment(i, j), clipped(intended, keys.times[i], keys.times[j])).max <= tolerance;
   };
   std::vector<size_t> kept{0};
   for (size_t at = 0; at + 1 < n;) {
