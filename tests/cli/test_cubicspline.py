@@ -32,11 +32,19 @@ def source_of(name, tmp_path):
     return str(source)
 
 
+def validated(out, source):
+    """The validator finds no error in `out` that the (glTF) input did not have."""
+    source = str(source)
+    before = validate(source)[source] if source.endswith((".glb", ".gltf")) else None
+    assert_no_new_errors(validate(out)[str(out)], before)
+
+
 def resample(tmp_path, source, *options):
     tmp_path.mkdir(exist_ok=True)
     out, report = tmp_path / "out.glb", tmp_path / "report.json"
     code, _, err = run("resample", source, "-o", out, "--report", report, *options)
     assert code == 0, err
+    validated(out, source)
     return out, {(c["animation"], c.get("node", c["target"]), c["path"]): c for c in json.load(open(report))["channels"]}
 
 
@@ -60,7 +68,6 @@ def test_cubicspline_plays_within_what_the_report_says_of_the_input(tmp_path, na
     within their reported distance."""
     source = source_of(name, tmp_path)
     out, report = resample(tmp_path, source, "--output-interpolation", "cubicspline", *options)
-    assert_no_new_errors(validate(out)[str(out)], validate(source)[source])
     inputs = {(c["name"], c["node"], c["path"]): c for c in Asset(source).channels()}
     channels = Asset(str(out)).channels()
     assert len(channels) == len(inputs)
@@ -206,7 +213,6 @@ def test_compressed_cubicspline_keeps_float32_rotations(tmp_path):
     stay float32 through meshopt's lossless codec, and play within the tolerance as decoded by
     meshoptimizer's own JavaScript decoder."""
     out, report = resample(tmp_path, FOX, "--tolerance", "0.1", "--output-interpolation", "cubicspline", "--compress")
-    assert_no_new_errors(validate(out)[str(out)], validate(FOX)[FOX])
     doc = Asset(str(out)).doc
     for animation in doc["animations"]:
         for channel in animation["channels"]:
@@ -250,6 +256,7 @@ def test_verbose_says_where_cubicspline_does_not_pay(tmp_path, method, compress,
     code, _, err = run("-v", "resample", FOX, "-o", out, "--tolerance", "0.1", "--method", method, "--output-interpolation", "cubicspline",
                        *(["--compress"] if compress else []))
     assert code == 0, err
+    validated(out, FOX)
     (line,) = [line for line in err.splitlines() if "CUBICSPLINE keeps" in line]
     assert ("LINEAR likely stores less here" in line) == advised, line
 
