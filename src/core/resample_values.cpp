@@ -125,6 +125,21 @@ ResampledTrack resampleValues(const Track& track, const std::vector<double>& gri
   if (options.method == Interpolation::kStep) intended.interpolation = Interpolation::kStep;
   out.track = resampledTrackWithoutKeys(track, options);
   Track& t = out.track;
+  const bool reducing = options.tolerance_distance && track.path != Path::kWeights;
+  if (!reducing && options.method != Interpolation::kStep && grid == track.times) {
+    // In place with no distance to reduce within: the input's own keys, tangents and
+    // interpolation are the curve (LINEAR keys at a CUBICSPLINE input's times would not be).
+    const Interpolation own = track.interpolation;
+    t = track;
+    t.interpolation = own == Interpolation::kCubicSpline || own == Interpolation::kStep ? own : Interpolation::kLinear;
+    out.report.keys_in = out.report.keys_out = track.keyCount();
+    if (options.measure) {  // what storage (weights as SHORT) costs
+      const DistanceError error = valueDistance(played(t, options, 0), intended);
+      out.report.max_distance = error.max;
+      out.report.rms_distance = error.rms;
+    }
+    return out;
+  }
   const bool cubic = t.interpolation == Interpolation::kCubicSpline;
   t.interpolation = cubic ? Interpolation::kLinear : t.interpolation;  // until the fit gives the keys tangents
   sampleAt(intended, grid, t);
@@ -134,7 +149,6 @@ ResampledTrack resampleValues(const Track& track, const std::vector<double>& gri
     t.times = {grid.front(), grid.back()};
     t.values.resize(2 * track.width);
   }
-  const bool reducing = options.tolerance_distance && track.path != Path::kWeights;
   if (options.measure || reducing) snapKeysToGrid(grid, intended);
   // Lossy storage only under a distance that bounds it, and not for tangents.
   const int bits = reducing && !cubic && options.vector_storage && options.float32_times && track.path != Path::kWeights

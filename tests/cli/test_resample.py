@@ -529,3 +529,20 @@ def test_without_a_grid_a_tolerance_reduces_each_channel_in_place(tmp_path):
     worst = max(e for _, e in played_errors(out, source))
     reported = max(c["max_error_deg"] for c in json.load(open(report))["channels"] if c["path"] == "rotation")
     assert np.degrees(worst) <= reported + 1e-6 and reported <= 0.05
+
+
+def test_in_place_without_a_distance_keeps_cubicspline_vectors(tmp_path):
+    """No grid and no --tolerance-distance: a CUBICSPLINE scale stays the curve it was (it was
+    once written as LINEAR keys at the same times), as the spec player shows densely."""
+    src = os.path.join(DATA, "ozz-animation", "interpolation_test.gltf")
+    out = tmp_path / "out.glb"
+    code, _, err = run("resample", src, "-o", out, "--tolerance", "0.1")
+    assert code == 0, err
+    before = {(c["animation"], c["node"], c["path"]): c for c in Asset(src).channels()}
+    after = {(c["animation"], c["node"], c["path"]): c for c in Asset(str(out)).channels()}
+    scales = [k for k, c in before.items() if c["path"] == "scale" and c["interpolation"] == "CUBICSPLINE"]
+    assert scales
+    for k in scales:
+        assert after[k]["interpolation"] == "CUBICSPLINE"
+        ts = np.linspace(before[k]["times"][0], before[k]["times"][-1], 400)
+        assert np.abs(sample_many(before[k], ts) - sample_many(after[k], ts)).max() < 1e-6
