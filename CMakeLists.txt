@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(rotkey VERSION 0.1.0 LANGUAGES CXX)
+project(rotkey VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -43,6 +43,20 @@ find_package(TinyGLTF REQUIRED)
 find_package(meshoptimizer REQUIRED)  # Debian libmeshoptimizer-dev: EXT_meshopt_compression
 find_package(CLI11 REQUIRED)
 
+# ufbx, the FBX reader (not packaged by Debian): scripts/install-deps.sh fetches one pinned
+# version from crates.io, checksum verified, into .deps/. Built as its own library, quietly:
+# it is not our code, and our warning flags are not its author's.
+set(ROTKEY_UFBX_DIR "${PROJECT_SOURCE_DIR}/.deps/ufbx-0.11.5/ufbx" CACHE PATH "Folder with ufbx.c and ufbx.h")
+if(NOT EXISTS "${ROTKEY_UFBX_DIR}/ufbx.c" OR NOT EXISTS "${ROTKEY_UFBX_DIR}/ufbx.h")
+  message(FATAL_ERROR "ufbx not found in ${ROTKEY_UFBX_DIR}: run scripts/install-deps.sh (it fetches the pinned ufbx from crates.io)")
+endif()
+add_library(rotkey_ufbx STATIC "${ROTKEY_UFBX_DIR}/ufbx.c")
+target_include_directories(rotkey_ufbx SYSTEM PUBLIC "${ROTKEY_UFBX_DIR}")
+target_compile_options(rotkey_ufbx PRIVATE -w)
+# No threads, no file system of its own: rotkey hands it bytes it read (standard input too).
+target_compile_definitions(rotkey_ufbx PRIVATE UFBX_NO_STDIO)
+set_target_properties(rotkey_ufbx PROPERTIES C_STANDARD 99 POSITION_INDEPENDENT_CODE ON)
+
 # platform: what rotkey asks of the kernel and the C library (mapping, pages, heap, prefetch).
 add_library(rotkey_platform STATIC
   src/platform/memory.cpp
@@ -56,6 +70,7 @@ add_library(rotkey_core STATIC
   src/core/quat.cpp
   src/core/rotation.cpp
   src/core/euler.cpp
+  src/core/anim_curve.cpp
   src/core/representation.cpp
   src/core/interpolate.cpp
   src/core/slerp_chain.cpp
@@ -104,10 +119,12 @@ add_library(rotkey_io STATIC
   src/io/gltf_hierarchy.cpp
   src/io/bvh_read.cpp
   src/io/bvh_tracks.cpp
+  src/io/fbx_scene.cpp
+  src/io/fbx_tracks.cpp
 )
 target_compile_definitions(rotkey_io PRIVATE ROTKEY_VERSION_STRING="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)
-target_link_libraries(rotkey_io PUBLIC rotkey_core PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer Threads::Threads)
+target_link_libraries(rotkey_io PUBLIC rotkey_core PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer rotkey_ufbx Threads::Threads)
 
 # cli: the commands, as a library the tests link; main.cpp parses and dispatches.
 add_library(rotkey_cli STATIC

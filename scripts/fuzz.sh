@@ -9,13 +9,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-15}
 cxx=$(command -v clang++-14 || command -v clang++ || true)
-if [[ -z $cxx ]]; then
+cc=$(command -v clang-14 || command -v clang || true)  # ufbx is C
+if [[ -z $cxx || -z $cc ]]; then
   echo "fuzz: clang++ is not installed; skipped"
   exit 0
 fi
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" -DROTKEY_FUZZ=ON \
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_C_COMPILER="$cc" -DROTKEY_FUZZ=ON \
   -DROTKEY_TESTS=OFF -DROTKEY_WERROR=ON -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g" >/dev/null
-cmake --build build-fuzz --target fuzz_json_keyframes fuzz_resample fuzz_gltf fuzz_bvh -- -j"$(nproc)" | grep -v -e "^\[" -e "no work to do" || true
+cmake --build build-fuzz --target fuzz_json_keyframes fuzz_resample fuzz_gltf fuzz_bvh fuzz_fbx -- -j"$(nproc)" | grep -v -e "^\[" -e "no work to do" || true
 
 fuzz() {
   local target=$1
@@ -39,3 +40,5 @@ fuzz fuzz_json_keyframes tests/data/bad/json samples
 fuzz fuzz_resample tests/data/bad/json samples
 fuzz fuzz_gltf tests/data/bad/gltf tests/data/bad/glb tests/data/gltf
 fuzz fuzz_bvh tests/data/bad/bvh tests/data/bvh
+# FBX: the generated files of tests/data/fbx, and Debian's assimp test models where installed.
+fuzz fuzz_fbx tests/data/fbx $( [[ -d /usr/share/assimp/models/FBX ]] && echo /usr/share/assimp/models/FBX )

@@ -12,6 +12,7 @@ add_executable(rotkey_unit_tests
   unit/test_chord.cpp
   unit/test_chain_check_points.cpp
   unit/test_playback.cpp
+  unit/test_anim_curve.cpp
   unit/test_json.cpp
   unit/test_gltf_member_types.cpp
   unit/test_resample.cpp
@@ -29,7 +30,7 @@ gtest_discover_tests(rotkey_unit_tests DISCOVERY_MODE PRE_TEST)
 
 # Command-line and oracle tests run the built executable; ROTKEY names it.
 set(ROTKEY_TEST_ENV "ROTKEY=$<TARGET_FILE:rotkey>;ROTKEY_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-foreach(script IN ITEMS cli/test_cli_convert.py cli/test_output_safety.py cli/test_no_aliases.py cli/test_names_and_messages.py cli/test_bad_corpus.py cli/test_resample.py cli/test_tools.py cli/test_schema.py cli/test_huge_page_heap.py cli/test_meshopt.py cli/test_quantize.py cli/test_world_tolerance.py cli/test_conventions.py cli/test_cubicspline.py oracle/test_scipy_oracle.py gltf/test_gltf_roundtrip.py gltf/test_gltf_features.py gltf/test_gltf_errors.py bvh/test_bvh.py)
+foreach(script IN ITEMS cli/test_cli_convert.py cli/test_output_safety.py cli/test_no_aliases.py cli/test_names_and_messages.py cli/test_bad_corpus.py cli/test_resample.py cli/test_tools.py cli/test_schema.py cli/test_huge_page_heap.py cli/test_meshopt.py cli/test_quantize.py cli/test_world_tolerance.py cli/test_conventions.py cli/test_cubicspline.py oracle/test_scipy_oracle.py gltf/test_gltf_roundtrip.py gltf/test_gltf_features.py gltf/test_gltf_errors.py bvh/test_bvh.py fbx/test_fbx.py)
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${script})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${ROTKEY_TEST_ENV}")

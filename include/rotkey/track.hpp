@@ -1,9 +1,11 @@
 // A track: the keys of one animated property of one node, and what they mean between keys.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "rotkey/anim_curve.hpp"
 #include "rotkey/quat.hpp"
 #include "rotkey/representation.hpp"
 
@@ -25,6 +27,7 @@ enum class Interpolation {
   kSquad,        // Shoemake's squad (squadControls)
   kNlerp,        // normalised linear on the short path
   kCubicSpline,  // glTF CUBICSPLINE: Hermite on components with the stored tangents
+  kEulerCurves,  // rotations only: Track::euler_curves, each angle its own curve (FBX)
 };
 
 struct Track {
@@ -57,6 +60,10 @@ struct Track {
   // tangents are quaternions (not unit); other paths use `width` numbers per key.
   std::vector<Quat> rotation_in_tangents, rotation_out_tangents;
   std::vector<double> in_tangents, out_tangents;
+
+  // kEulerCurves: the curves themselves; `times` holds every angle's key times and `rotations`
+  // the curve there (`parameters` stays empty, `format` is the quaternion's).
+  std::shared_ptr<const EulerCurves> euler_curves;
 
   // How the keys were stored, for inspect: "VEC4 FLOAT", "VEC4 SHORT normalized", "JSON euler
   // ZXY"; and how many rotation keys were not unit length (|1 - |q|| > kUnitQuaternionSlack).

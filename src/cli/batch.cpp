@@ -30,7 +30,7 @@ void takeManyInputs(CLI::App* sub, std::vector<std::string>& inputs) {
   sub->add_option("inputs", inputs, "Input files")->required();
   sub->get_option("-o")->description("Output folder (created if missing); each input writes <stem>.<ext> there");
   sub->get_option("--to")->description("Format of every output: json, gltf, glb (default: each input's own, glb for BVH)");
-  sub->get_option("--from")->description("Input format of every input: json, gltf, glb, bvh (default: each one's extension)");
+  sub->get_option("--from")->description("Input format of every input: json, gltf, glb, bvh, fbx (default: each one's extension)");
   const std::string example = sub->get_name() == "resample" ? "rotkey batch resample -o out/ --fps 30 --tolerance 0.1 a.bvh b.glb"
                                                              : "rotkey batch convert -o out/ --to glb a.bvh b.bvh c.json";
   setExamples(*sub, {example},
@@ -158,7 +158,8 @@ Result<std::vector<Job>> plannedJobs(const std::vector<std::string>& inputs, con
     if (extension.empty()) {
       extension = path.extension().string();
       if (!extension.empty()) extension.erase(0, 1);
-      if (io::formatFromName(extension) == io::Format::kBvh) extension = "glb";  // BVH is input only
+      const std::optional<io::Format> named = io::formatFromName(extension);
+      if (named == io::Format::kBvh || named == io::Format::kFbx) extension = "glb";  // input only
     }
     const std::string output = (std::filesystem::path(folder) / (path.stem().string() + "." + extension)).string();
     auto [it, inserted] = claimed.emplace(output, input);
@@ -248,7 +249,9 @@ int runBatch(const BatchOptions& options, const CommonOptions& common, const CLI
   if (!to.empty()) {
     const std::optional<io::Format> format = io::formatFromName(to);
     if (!format) return reportError("", {Code::kUsage, "", "--to " + to + ": unknown format (use json, gltf or glb)"});
-    if (*format == io::Format::kBvh) return reportError("", {Code::kUsage, "", "rotkey reads BVH but does not write it (use json, gltf or glb)"});
+    if (*format == io::Format::kBvh || *format == io::Format::kFbx) {
+      return reportError("", {Code::kUsage, "", std::string("rotkey reads ") + (*format == io::Format::kBvh ? "BVH" : "FBX") + " but does not write it (use json, gltf or glb)"});
+    }
   }
   Result<std::vector<Job>> planned = plannedJobs(options.inputs, folder, to);
   if (!planned.ok()) return reportError("", planned.status());

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "rotkey/io/bvh.hpp"
+#include "rotkey/io/fbx.hpp"
 #include "rotkey/io/json.hpp"
 #include "rotkey/number_format.hpp"
 
@@ -70,7 +71,7 @@ Result<size_t> maxBufferBytes() {
 Result<LoadedInput> loadInput(const std::string& path, const LoadOptions& options) {
   Result<io::Format> format = io::resolveFormat(path, options.from, "--from");
   if (!format.ok()) return format.status();
-  LoadedInput input{format.value(), {}, nullptr, {}, {}};
+  LoadedInput input{format.value(), {}, nullptr, {}, {}, {}};
   if (format.value() == io::Format::kGltf || format.value() == io::Format::kGlb) {
     Result<size_t> max_buffer_bytes = maxBufferBytes();
     if (!max_buffer_bytes.ok()) return max_buffer_bytes.status();
@@ -110,8 +111,18 @@ Result<LoadedInput> loadInput(const std::string& path, const LoadOptions& option
     case io::Format::kBvh: {
       Result<io::BvhClip> clip = io::readBvh(bytes.value(), {options.strict}, &input.warnings);
       if (!clip.ok()) return clip.status();
-      input.clip = io::tracksFromBvh(clip.value(), options.bvh_scale);
-      input.asset = io::bvhSkeleton(clip.value(), options.bvh_scale);
+      input.clip = io::tracksFromBvh(clip.value(), options.scale.value_or(1.0));
+      input.asset = io::bvhSkeleton(clip.value(), options.scale.value_or(1.0));
+      return input;
+    }
+    case io::Format::kFbx: {
+      Result<io::FbxScene> scene = io::readFbx(bytes.value(), &input.warnings);
+      if (!scene.ok()) return scene.status();
+      Result<io::FbxInput> fbx = io::tracksFromFbx(scene.value(), {options.scale, options.keep_axes}, &input.warnings);
+      if (!fbx.ok()) return fbx.status();
+      input.clip = std::move(fbx.value().clip);
+      input.asset = std::move(fbx.value().asset);
+      input.notes = std::move(fbx.value().notes);
       return input;
     }
   }

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,7 @@ struct LoadedInput {
   std::shared_ptr<io::GltfAsset> asset;
   Warnings warnings;
   std::vector<std::pair<double, double>> time_spans;  // defer_gltf_values: see io::GltfInput
+  std::vector<std::string> notes;  // what reading did to the input, for -v (FBX: units, axes)
 };
 // A warning that JSON output leaves out the input's io::passThroughChannels, naming how many
 // and the first of them. Nothing for other inputs.
@@ -60,10 +62,11 @@ void warnAboutPassThrough(const CommonOptions& common, const std::string& file, 
 struct LoadOptions {
   std::string from;                  // --from, for standard input
   bool allow_outside_paths = false;  // --allow-outside-paths
-  double bvh_scale = 1.0;            // --scale: BVH units to output units
+  std::optional<double> scale;       // --scale: BVH (default 1) and FBX (default: its unit in metres) lengths × this
   bool strict = false;               // --strict: refuse BVH frame counts that disagree
   // glTF input: tracks come without keys (time_spans has their ends); io::readDeferredKeys reads them.
   bool defer_gltf_values = false;
+  bool keep_axes = false;  // --keep-axes: FBX input keeps its own axes (default: turned to +Y up)
 };
 Result<LoadedInput> loadInput(const std::string& path, const LoadOptions& options);
 

@@ -23,9 +23,9 @@ void setupConvert(CLI::App& app, ConvertOptions& options) {
               std::string(kReadsFormats) + "; writes JSON, .gltf and .glb.\n"
               "Which --rotation, --order and --frame match Blender, Maya, 3ds Max, MotionBuilder, Houdini, Unity, Unreal,\n"
               "Godot, three.js, BVH and FBX: docs/conventions.md (installed as share/doc/rotkey/docs/conventions.md).");
-  convert->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh), or - for standard input")->required();
+  convert->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh, .fbx), or - for standard input")->required();
   convert->add_option("-o,--output", options.output, "Output file (.json, .gltf, .glb), or - for standard output")->required();
-  convert->add_option("--from", options.from, "Input format when reading standard input: json, gltf, glb, bvh");
+  convert->add_option("--from", options.from, "Input format when reading standard input: json, gltf, glb, bvh, fbx");
   convert->add_option("--to", options.to, "Output format when writing standard output: json, gltf, glb");
   convert->add_option("--rotation", options.rotation,
                       "JSON output representation: quaternion, matrix, euler, fixed, heading-pitch-roll, "
@@ -40,8 +40,9 @@ void setupConvert(CLI::App& app, ConvertOptions& options) {
   convert->add_flag("--embed", options.embed, "For .gltf output: buffers as data: URIs instead of a .bin file");
   convert->add_flag("--quantize", options.quantize, "glTF output: rotations (and weights in [-1, 1]) as normalised 16-bit integers (at most 0.007 deg off each key)");
   convert->add_flag("--compress", options.compress, "glTF output: animation data compressed with EXT_meshopt_compression (implies --quantize)");
-  convert->add_option("--scale", options.scale, "BVH input: multiply lengths by this (BVH has no units; 0.01 turns centimetres into metres; default 1)")
+  convert->add_option("--scale", options.scale, "BVH and FBX input: multiply lengths by this (BVH has no units, default 1; FBX default: its unit in metres, so centimetres × 0.01)")
       ->check(positiveNumber());
+  convert->add_flag("--keep-axes", options.keep_axes, "FBX input: keep the file's axes (default: turned to glTF's +Y up at the root nodes)");
   convert->add_flag("--strict", options.strict, "BVH input: refuse a Frames: count that disagrees with the frame lines");
   convert->add_flag("--allow-outside-paths", options.allow_outside_paths,
                     "Read buffers that lie outside the input's folder (absolute paths, '..')");
@@ -63,11 +64,12 @@ int runConvert(const ConvertOptions& options, const CommonOptions& common) {
 
   Status spared = io::checkStandardOutputIsNotAnInput({options.input, options.into}, {options.output});
   if (!spared.ok()) return reportError("", spared);
-  const LoadOptions load{options.from, options.allow_outside_paths, options.scale, options.strict};
+  const LoadOptions load{options.from, options.allow_outside_paths, options.scale, options.strict, false, options.keep_axes};
   const std::string input_name = displayName(options.input);
   Result<LoadedInput> loaded = loadInput(options.input, load);
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : input_name, loaded.status());
   for (const std::string& warning : loaded.value().warnings) reportWarning(common, input_name, warning);
+  for (const std::string& note : loaded.value().notes) reportNote(common, note);
   if (json_output) warnAboutPassThrough(common, input_name, loaded.value());
   LoadedInput input = std::move(loaded).value();
   std::vector<io::NamedPath> reads, writes;

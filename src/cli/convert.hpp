@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "common.hpp"
@@ -22,8 +23,9 @@ struct ConvertOptions {
   bool quantize = false;  // glTF rotations as normalised SHORT
   bool compress = false;  // glTF animation data in EXT_meshopt_compression (implies quantize)
   bool allow_outside_paths = false;
-  double scale = 1.0;   // --scale, for BVH input
-  bool strict = false;  // --strict, for BVH input
+  std::optional<double> scale;  // --scale, for BVH and FBX input
+  bool keep_axes = false;       // --keep-axes, for FBX input
+  bool strict = false;          // --strict, for BVH input
 };
 
 void setupConvert(CLI::App& app, ConvertOptions& options);

@@ -79,7 +79,7 @@ void setupDiff(CLI::App& app, DiffOptions& options) {
 }
 
 int runDiff(const DiffOptions& options, const CommonOptions& common) {
-  const LoadOptions load{"", options.allow_outside_paths, 1.0, false};
+  const LoadOptions load{"", options.allow_outside_paths, std::nullopt, false};
   Result<LoadedInput> a = loadInput(options.a, load);
   if (!a.ok()) return reportError(a.status().code == Code::kUsage ? "" : options.a, a.status());
   Result<LoadedInput> b = loadInput(options.b, load);

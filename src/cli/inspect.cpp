@@ -50,7 +50,7 @@ void setupInspect(CLI::App& app, InspectOptions& options) {
                                          "non-unit quaternions, keys 180 deg apart, Euler gimbal-lock proximity.");
   setExamples(*inspect, {"rotkey inspect model.glb", "rotkey inspect mocap.bvh --json", "rotkey convert clip.json -o - --to glb | rotkey inspect - --from glb"},
               std::string(kReadsFormats) + ".");
-  inspect->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh), or - for standard input")->required();
+  inspect->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh, .fbx), or - for standard input")->required();
   inspect->add_option("--from", options.from, "Input format when reading standard input");
   inspect->add_flag("--json", options.json, "Print stable JSON instead of a table");
   inspect->add_flag("--allow-outside-paths", options.allow_outside_paths, "Read buffers outside the input's folder");
@@ -58,9 +58,10 @@ void setupInspect(CLI::App& app, InspectOptions& options) {
 
 int runInspect(const InspectOptions& options, const CommonOptions& common) {
   const std::string name = displayName(options.input);
-  Result<LoadedInput> loaded = loadInput(options.input, {options.from, options.allow_outside_paths, 1.0, false});
+  Result<LoadedInput> loaded = loadInput(options.input, {options.from, options.allow_outside_paths, std::nullopt, false});
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : name, loaded.status());
   for (const std::string& warning : loaded.value().warnings) reportWarning(common, name, warning);
+  for (const std::string& note : loaded.value().notes) reportNote(common, note);
   const auto animations = byAnimation(loaded.value().clip);
   const std::vector<io::PassThroughChannel> kept =
       loaded.value().asset ? io::passThroughChannels(*loaded.value().asset) : std::vector<io::PassThroughChannel>{};

@@ -51,7 +51,7 @@ std::vector<const CLI::Option*> positionals(const CLI::App* app) {
 // CLI11 does not know them). Keyed by option name; plot's --rotation takes fewer.
 const std::map<std::string, std::string>& valueChoices() {
   static const std::map<std::string, std::string> choices{
-      {"--from", "json gltf glb bvh"},
+      {"--from", "json gltf glb bvh fbx"},
       {"--to", "json gltf glb"},
       {"--rotation", "quaternion matrix euler fixed heading-pitch-roll axis-angle rotation-vector"},
       {"--order", "XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyzw wxyz"},

@@ -100,7 +100,7 @@ void setupPlot(CLI::App& app, PlotOptions& options) {
                                       "angular speed below.");
   setExamples(*plot, {"rotkey plot model.glb -o curves.svg --node Hips --rotation euler --order ZXY", "rotkey plot mocap.bvh -o hips.svg --node Hips"},
               std::string(kReadsFormats) + "; writes SVG.");
-  plot->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh), or - for standard input")->required();
+  plot->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh, .fbx), or - for standard input")->required();
   plot->add_option("-o,--output", options.output, "Output .svg, or - for standard output")->required();
   plot->add_option("--from", options.from, "Input format when reading standard input");
   plot->add_option("--node", options.node, "Only channels of the node with this name");
@@ -188,7 +188,7 @@ int runPlot(const PlotOptions& options, const CommonOptions& common) {
   Status spared = io::checkStandardOutputIsNotAnInput({options.input}, {options.output});
   if (!spared.ok()) return reportError("", spared);
   const std::string name = displayName(options.input);
-  Result<LoadedInput> loaded = loadInput(options.input, {options.from, options.allow_outside_paths, 1.0, false});
+  Result<LoadedInput> loaded = loadInput(options.input, {options.from, options.allow_outside_paths, std::nullopt, false});
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : name, loaded.status());
   for (const std::string& warning : loaded.value().warnings) reportWarning(common, name, warning);
   std::vector<io::NamedPath> reads, writes;

@@ -345,10 +345,11 @@ int loadResampleInput(const ResampleArguments& args, const ResampleRequest& requ
   const std::string input_name = displayName(args.input);
   // glTF keys are read channel by channel later, so that all of them are never decoded at once.
   // --into reads the asset's channels at once, beside the input's tracks.
-  const LoadOptions load{args.from, args.allow_outside_paths, args.scale, args.strict, args.into.empty()};
+  const LoadOptions load{args.from, args.allow_outside_paths, args.scale, args.strict, args.into.empty(), args.keep_axes};
   Result<LoadedInput> loaded = loadInput(args.input, load);
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : input_name, loaded.status());
   for (const std::string& warning : loaded.value().warnings) reportWarning(common, input_name, warning);
+  for (const std::string& note : loaded.value().notes) reportNote(common, note);
   if (request.output_format == io::Format::kJson) warnAboutPassThrough(common, input_name, loaded.value());
   std::vector<io::NamedPath> reads, writes;
   addReads(reads, args.input, loaded.value(), "the input");
@@ -406,9 +407,9 @@ void setupResample(CLI::App& app, ResampleArguments& options) {
                "rotkey resample walk.glb -o small.glb --tolerance 0.05 --compress",
                "rotkey resample walk.glb -o small.glb --tolerance-distance 0.002"},
               std::string(kReadsFormats) + "; writes JSON, .gltf and .glb.");
-  resample->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh), or - for standard input")->required();
+  resample->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh, .fbx), or - for standard input")->required();
   resample->add_option("-o,--output", options.output, "Output file (.json, .gltf, .glb), or - for standard output")->required();
-  resample->add_option("--from", options.from, "Input format when reading standard input: json, gltf, glb, bvh");
+  resample->add_option("--from", options.from, "Input format when reading standard input: json, gltf, glb, bvh, fbx");
   resample->add_option("--to", options.to, "Output format when writing standard output: json, gltf, glb");
   auto* fps = resample->add_option("--fps", options.fps,
                                    "Grid rate: t_k = t_first + k / fps, through the last key (without --fps or --times: each channel's own key times)")
@@ -443,8 +444,9 @@ void setupResample(CLI::App& app, ResampleArguments& options) {
   resample->add_flag("--quantize", options.quantize,
                      "glTF output: rotations (and weights in [-1, 1]) as normalised 16-bit integers; --tolerance and the report include the rounding");
   resample->add_flag("--compress", options.compress, "glTF output: animation data compressed with EXT_meshopt_compression (implies --quantize)");
-  resample->add_option("--scale", options.scale, "BVH input: multiply lengths by this (BVH has no units; 0.01 turns centimetres into metres; default 1)")
+  resample->add_option("--scale", options.scale, "BVH and FBX input: multiply lengths by this (BVH has no units, default 1; FBX default: its unit in metres, so centimetres × 0.01)")
       ->check(positiveNumber());
+  resample->add_flag("--keep-axes", options.keep_axes, "FBX input: keep the file's axes (default: turned to glTF's +Y up at the root nodes)");
   resample->add_flag("--strict", options.strict, "BVH input: refuse a Frames: count that disagrees with the frame lines");
   resample->add_flag("--allow-outside-paths", options.allow_outside_paths, "Read buffers outside the input's folder");
 }

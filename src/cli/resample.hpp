@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "common.hpp"
@@ -26,8 +27,9 @@ struct ResampleArguments {
   std::string output_interpolation = "linear";  // --output-interpolation linear|cubicspline
   int threads = 0;  // 0: one per core
   bool allow_outside_paths = false;
-  double scale = 1.0;   // --scale, for BVH input
-  bool strict = false;  // --strict, for BVH input
+  std::optional<double> scale;  // --scale, for BVH and FBX input
+  bool keep_axes = false;       // --keep-axes, for FBX input
+  bool strict = false;          // --strict, for BVH input
 };
 
 void setupResample(CLI::App& app, ResampleArguments& options);

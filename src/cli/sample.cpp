@@ -27,7 +27,7 @@ void setupSample(CLI::App& app, SampleOptions& options) {
               {"rotkey sample model.glb --at 0,0.5,1 --node Hips --rotation euler --order ZXY --unit deg",
                "rotkey sample mocap.bvh --at 1.5 --json"},
               std::string(kReadsFormats) + ".");
-  sample->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh), or - for standard input")->required();
+  sample->add_option("input", options.input, "Input file (.json, .gltf, .glb, .bvh, .fbx), or - for standard input")->required();
   sample->add_option("--at", options.at, "Times in seconds: T0,T1,...")->required();
   sample->add_option("--from", options.from, "Input format when reading standard input");
   sample->add_option("--node", options.node, "Only channels of the node with this name");
@@ -48,7 +48,7 @@ int runSample(const SampleOptions& options, const CommonOptions& common) {
   const RotationFormat format = choice.value().format.value_or(RotationFormat{});
   const bool degrees = choice.value().json.unit == io::AngleUnit::kDegrees;
   const std::string name = displayName(options.input);
-  Result<LoadedInput> loaded = loadInput(options.input, {options.from, options.allow_outside_paths, 1.0, false});
+  Result<LoadedInput> loaded = loadInput(options.input, {options.from, options.allow_outside_paths, std::nullopt, false});
   if (!loaded.ok()) return reportError(loaded.status().code == Code::kUsage ? "" : name, loaded.status());
   for (const std::string& warning : loaded.value().warnings) reportWarning(common, name, warning);
 

@@ -155,6 +155,11 @@ Quat RotationCurve::insideSegment(size_t k, double u, CurveCursor& cursor) const
       // A Hermite curve through q and -q passes through zero; the spec leaves it undefined.
       return quatLength(q) > 0 ? quatNormalize(q) : p0;
     }
+    case Interpolation::kEulerCurves: {
+      const double t0 = track_.times[k], t1 = track_.times[k + 1];
+      // The same sign as the segment's first key: the curve is continuous between keys.
+      return matchSign(keys_[k], evaluateEulerCurves(*track_.euler_curves, std::min(t0 + (t1 - t0) * u, t1)));
+    }
   }
   return keys_[k];
 }

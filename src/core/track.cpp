@@ -14,6 +14,7 @@ Track emptyLike(const Track& track) {
   out.format = track.format;
   out.width = track.width;
   out.storage = track.storage;
+  out.euler_curves = track.euler_curves;
   return out;
 }
 
@@ -36,6 +37,7 @@ const char* interpolationName(Interpolation interpolation) {
     case Interpolation::kSquad: return "squad";
     case Interpolation::kNlerp: return "nlerp";
     case Interpolation::kCubicSpline: return "cubicspline";
+    case Interpolation::kEulerCurves: return "euler-curves";
   }
   return "";
 }

@@ -14,6 +14,7 @@ std::optional<Format> formatFromName(const std::string& name) {
   if (lower == "gltf") return Format::kGltf;
   if (lower == "glb") return Format::kGlb;
   if (lower == "bvh") return Format::kBvh;
+  if (lower == "fbx") return Format::kFbx;
   return std::nullopt;
 }
 
@@ -23,6 +24,7 @@ const char* formatName(Format format) {
     case Format::kGltf: return "gltf";
     case Format::kGlb: return "glb";
     case Format::kBvh: return "bvh";
+    case Format::kFbx: return "fbx";
   }
   return "";
 }
@@ -32,18 +34,18 @@ Result<Format> resolveFormat(const std::string& path, const std::string& forced,
   if (!forced.empty()) {
     if (auto format = formatFromName(forced)) return *format;
     return Status{Code::kUsage, "", std::string(option) + " " + forced +
-                                        ": unknown format (use json, gltf, glb or bvh)"};
+                                        ": unknown format (use json, gltf, glb, bvh or fbx)"};
   }
   if (path == "-") {
     return Status{Code::kUsage, "",
-                  std::string("'-' needs ") + option + " json|gltf|glb|bvh to say the format"};
+                  std::string("'-' needs ") + option + " json|gltf|glb|bvh|fbx to say the format"};
   }
   std::string extension = std::filesystem::path(path).extension().string();
   if (!extension.empty()) extension.erase(0, 1);
   if (auto format = formatFromName(extension)) return *format;
   return Status{Code::kUsage, "",
-                path + ": cannot tell the format from the extension (use .json, .gltf, .glb or "
-                       ".bvh, or " + option + ")"};
+                path + ": cannot tell the format from the extension (use .json, .gltf, .glb, "
+                       ".bvh or .fbx, or " + option + ")"};
 }
 
 Status refuseFolderOutput(const std::string& path) {
@@ -58,7 +60,9 @@ Result<Format> resolveOutputFormat(const std::string& path, const std::string& f
   if (Status folder = refuseFolderOutput(path); !folder.ok()) return folder;
   Result<Format> format = resolveFormat(path, forced, option);
   if (!format.ok()) return format;
-  if (format.value() == Format::kBvh) return Status{Code::kUsage, "", "rotkey reads BVH but does not write it (use json, gltf or glb)"};
+  if (format.value() == Format::kBvh || format.value() == Format::kFbx) {
+    return Status{Code::kUsage, "", std::string("rotkey reads ") + (format.value() == Format::kBvh ? "BVH" : "FBX") + " but does not write it (use json, gltf or glb)"};
+  }
   std::string extension = std::filesystem::path(path).extension().string();
   if (!extension.empty()) extension.erase(0, 1);
   const std::optional<Format> named = path == "-" ? std::nullopt : formatFromName(extension);

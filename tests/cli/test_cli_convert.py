@@ -160,7 +160,7 @@ def test_unwritable_output_is_exit_4(tmp_path):
      "rotkey: error: --rotation euler needs --order (one of XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ)"),
     (["convert", SAMPLE, "-o", "x.json", "--unit", "grad"], "rotkey: error: --unit grad: use deg or rad"),
     (["convert", SAMPLE, "-o", "x.json", "--tolerance", "-1"], "rotkey: error: --tolerance: must be a positive number, got -1"),
-    (["convert", "-", "-o", "x.json"], "rotkey: error: '-' needs --from json|gltf|glb|bvh to say the format"),
+    (["convert", "-", "-o", "x.json"], "rotkey: error: '-' needs --from json|gltf|glb|bvh|fbx to say the format"),
     (["convert", SAMPLE, "-o", "x.txt"], "rotkey: error: x.txt: cannot tell the format from the extension"),
     ([], "rotkey: error: A subcommand is required"),
 ])

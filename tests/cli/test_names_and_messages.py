@@ -38,7 +38,8 @@ def test_a_folder_as_output_is_exit_4_without_to_and_nothing_is_written(tmp_path
     (["convert", "missing.bvh", "-o", "x.bvh"], "rotkey reads BVH but does not write it (use json, gltf or glb)"),
     (["resample", SAMPLE, "--fps", "5", "--to", "bvh", "-o", "-"], "rotkey reads BVH but does not write it (use json, gltf or glb)"),
     (["batch", "convert", "--to", "bvh", "-o", "out", SAMPLE], "rotkey reads BVH but does not write it (use json, gltf or glb)"),
-    (["batch", "convert", "--to", "fbx", "-o", "out", SAMPLE], "--to fbx: unknown format (use json, gltf or glb)"),
+    (["batch", "convert", "--to", "fbx", "-o", "out", SAMPLE], "rotkey reads FBX but does not write it (use json, gltf or glb)"),
+    (["batch", "convert", "--to", "obj", "-o", "out", SAMPLE], "--to obj: unknown format (use json, gltf or glb)"),
 ])
 def test_an_output_its_name_or_format_cannot_hold_is_refused_before_reading(tmp_path, args, message):
     # missing.bvh does not exist: the refusal comes before any input is opened.
@@ -76,7 +77,7 @@ def test_a_word_near_nothing_gets_the_parser_s_own_message():
 
 def test_help_names_bvh_and_batch_says_what_to_does():
     _, convert_help, _ = run("convert", "--help")
-    assert "Input file (.json, .gltf, .glb, .bvh)" in convert_help.decode()
+    assert "Input file (.json, .gltf, .glb, .bvh, .fbx)" in convert_help.decode()
     assert "standard input: json, gltf, glb, bvh" in convert_help.decode()
     _, batch_help, _ = run("batch", "resample", "--help")
     assert "Format of every output: json, gltf, glb" in batch_help.decode()

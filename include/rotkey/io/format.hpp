@@ -8,9 +8,9 @@
 
 namespace rotkey::io {
 
-enum class Format { kJson, kGltf, kGlb, kBvh };
+enum class Format { kJson, kGltf, kGlb, kBvh, kFbx };
 
-// "json", "gltf", "glb", "bvh" (case-insensitive).
+// "json", "gltf", "glb", "bvh", "fbx" (case-insensitive).
 std::optional<Format> formatFromName(const std::string& name);
 const char* formatName(Format format);
 
@@ -25,7 +25,7 @@ Status refuseFolderOutput(const std::string& path);
 
 // The format to write `path` in, as resolveFormat finds it, refusing what cannot be written
 // before anything is read: a path that is a folder (kOutputFailed), BVH (rotkey reads it only),
-// and a `forced` format that the path's own extension contradicts (--to glb -o x.gltf); both
+// FBX (the same), and a `forced` format that the path's own extension contradicts (--to glb -o x.gltf); both
 // usage errors. Cost: one stat of the path.
 Result<Format> resolveOutputFormat(const std::string& path, const std::string& forced, const char* option);
 

@@ -1,0 +1,61 @@
+#include "rotkey/anim_curve.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rotkey {
+namespace {
+
+// The parameter s in [0, 1] where the Bézier x(s) with x0 = 0, x3 = 1 and inner controls x1, x2
+// reaches x. Controls inside [0, 1] (the reader clamps them) make x(s) non-decreasing, so
+// bisection always converges; Newton steps inside the bracket make it quick.
+double bezierParameterAt(double x1, double x2, double x) {
+  const double a = 3 * x1 - 3 * x2 + 1, b = 3 * x2 - 6 * x1, c = 3 * x1;
+  double lo = 0, hi = 1, s = x;
+  for (int i = 0; i < 60; ++i) {
+    const double f = ((a * s + b) * s + c) * s - x;
+    if (f == 0) return s;
+    if (f < 0) lo = s; else hi = s;
+    const double df = (3 * a * s + 2 * b) * s + c;
+    double next = df > 0 ? s - f / df : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::fabs(next - s) <= 1e-16) return next;
+    s = next;
+  }
+  return s;
+}
+
+}  // namespace
+
+double evaluateCurve(const AnimCurve& curve, double t) {
+  const std::vector<CurveKey>& keys = curve.keys;
+  if (keys.empty()) return curve.default_value;
+  if (!(t > keys.front().time)) return keys.front().value;
+  if (t >= keys.back().time) return keys.back().value;
+  const auto next = std::upper_bound(keys.begin(), keys.end(), t, [](double time, const CurveKey& k) { return time < k.time; });
+  const CurveKey& b = *next;
+  const CurveKey& a = *(next - 1);
+  if (t == a.time) return a.value;
+  const double h = b.time - a.time;
+  const double u = (t - a.time) / h;
+  switch (a.to_next) {
+    case CurveSegment::kConstant: return a.value;
+    case CurveSegment::kConstantNext: return b.value;
+    case CurveSegment::kLinear: return a.value * (1 - u) + b.value * u;
+    case CurveSegment::kCubic: {
+      const double x1 = std::clamp(a.right_dx / h, 0.0, 1.0);
+      const double x2 = std::clamp(1 - b.left_dx / h, 0.0, 1.0);
+      const double s = bezierParameterAt(x1, x2, u), r = 1 - s;
+      const double y1 = a.value + a.right_dy, y2 = b.value - b.left_dy;
+      return r * r * r * a.value + 3 * (r * r * s * y1 + r * s * s * y2) + s * s * s * b.value;
+    }
+  }
+  return a.value;
+}
+
+Quat evaluateEulerCurves(const EulerCurves& curves, double t) {
+  const Vec3 angles(evaluateCurve(curves.angles[0], t), evaluateCurve(curves.angles[1], t), evaluateCurve(curves.angles[2], t));
+  return quatNormalize(quatMultiply(quatMultiply(curves.pre, quatFromEuler(angles, curves.euler)), curves.post));
+}
+
+}  // namespace rotkey

@@ -1,0 +1,199 @@
+"""ASCII FBX 7.4 files with known curves, and their transforms computed analytically from the
+FBX transform formula (FBX SDK, "Computing transformation matrices"), for the FBX tests.
+Shares no code with rotkey or ufbx.
+
+  local = T · Roff · Rp · Rpre · R · Rpost⁻¹ · Rp⁻¹ · Soff · Sp · S · Sp⁻¹
+  R: Lcl Rotation in the node's order ("XYZ" applies X first: Rz·Ry·Rx); Rpre, Rpost in XYZ.
+Curves: each key's interpolation reaches the next key; cubic segments are the Bézier through
+(t0, v0), (t0 + w0·h, v0 + w0·h·s0), (t1 − w1·h, v1 − w1·h·s1), (t1, v1), weights 1/3 unless
+weighted (FBX keeps them to 4 decimals)."""
+import struct
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+TICKS = 46186158000  # FBX time units per second
+ORDERS = ["XYZ", "XZY", "YZX", "YXZ", "ZXY", "ZYX"]  # RotationOrder 0..5
+DEFAULT_WEIGHT = 0.333333  # what the FBX SDK and its readers take for an unweighted tangent
+
+CONSTANT, LINEAR, CUBIC = "constant", "linear", "cubic"
+
+
+class Key:
+    def __init__(self, time, value, kind=LINEAR, right_slope=0.0, next_left_slope=0.0, right_weight=None, next_left_weight=None):
+        self.time, self.value, self.kind = time, value, kind
+        self.right_slope, self.next_left_slope = right_slope, next_left_slope
+        self.right_weight, self.next_left_weight = right_weight, next_left_weight
+
+
+def frame_time(frame, fps=30):
+    """An exact FBX time: integer ticks."""
+    return frame * (TICKS // fps) / TICKS
+
+
+def curve_value(keys, t):
+    """The curve at t (end values held outside the keys)."""
+    if t <= keys[0].time:
+        return keys[0].value
+    if t >= keys[-1].time:
+        return keys[-1].value
+    for a, b in zip(keys, keys[1:]):
+        if a.time <= t < b.time:
+            break
+    h = b.time - a.time
+    u = (t - a.time) / h
+    if a.kind == CONSTANT:
+        return a.value
+    if a.kind == LINEAR:
+        return a.value + (b.value - a.value) * u
+    w0 = DEFAULT_WEIGHT if a.right_weight is None else round(a.right_weight, 4)
+    w1 = DEFAULT_WEIGHT if a.next_left_weight is None else round(a.next_left_weight, 4)
+    x1, x2 = w0, 1 - w1
+    y0, y1, y2, y3 = a.value, a.value + w0 * h * np.float32(a.right_slope), b.value - w1 * h * np.float32(a.next_left_slope), b.value
+    lo, hi = 0.0, 1.0  # x(s) = u by bisection: x is monotonic for weights in [0, 1]
+    for _ in range(200):
+        s = 0.5 * (lo + hi)
+        x = 3 * (1 - s) ** 2 * s * x1 + 3 * (1 - s) * s * s * x2 + s ** 3
+        lo, hi = (s, hi) if x < u else (lo, s)
+    s = 0.5 * (lo + hi)
+    return (1 - s) ** 3 * y0 + 3 * (1 - s) ** 2 * s * y1 + 3 * (1 - s) * s * s * y2 + s ** 3 * y3
+
+
+class Node:
+    def __init__(self, name, parent=None, order="XYZ", translation=(0, 0, 0), rotation=(0, 0, 0), scaling=(1, 1, 1),
+                 pre=(0, 0, 0), post=(0, 0, 0), rotation_offset=(0, 0, 0), rotation_pivot=(0, 0, 0),
+                 scaling_offset=(0, 0, 0), scaling_pivot=(0, 0, 0), kind="LimbNode"):
+        self.name, self.parent, self.order, self.kind = name, parent, order, kind
+        self.props = {"translation": translation, "rotation": rotation, "scaling": scaling, "pre": pre, "post": post,
+                      "rotation_offset": rotation_offset, "rotation_pivot": rotation_pivot,
+                      "scaling_offset": scaling_offset, "scaling_pivot": scaling_pivot}
+        self.curves = {}  # ("translation"|"rotation"|"scaling", axis 0..2) -> [Key]
+
+    def value(self, what, t):
+        return np.array([curve_value(self.curves[(what, a)], t) if (what, a) in self.curves else self.props[what][a] for a in range(3)], float)
+
+    def local(self, t):
+        def translate(v):
+            m = np.eye(4)
+            m[:3, 3] = v
+            return m
+
+        def rotate(r):
+            m = np.eye(4)
+            m[:3, :3] = r.as_matrix()
+            return m
+
+        p = {k: np.array(v, float) for k, v in self.props.items()}
+        angles = self.value("rotation", t)
+        order = self.order.lower()
+        r = Rotation.from_euler(order, [angles["xyz".index(c)] for c in order], degrees=True)  # extrinsic
+        pre = Rotation.from_euler("xyz", p["pre"], degrees=True)
+        post = Rotation.from_euler("xyz", p["post"], degrees=True)
+        s = np.diag(list(self.value("scaling", t)) + [1.0])
+        return (translate(self.value("translation", t)) @ translate(p["rotation_offset"]) @ translate(p["rotation_pivot"]) @
+                rotate(pre) @ rotate(r) @ rotate(post.inv()) @ translate(-p["rotation_pivot"]) @ translate(p["scaling_offset"]) @
+                translate(p["scaling_pivot"]) @ s @ translate(-p["scaling_pivot"]))
+
+
+class Scene:
+    """Nodes, one animation stack, the axes (up axis, front axis, coord axis with signs) and unit."""
+
+    def __init__(self, up=(1, 1), front=(2, 1), coord=(0, 1), unit_cm=1.0, stack="Take 001"):
+        self.nodes, self.up, self.front, self.coord, self.unit_cm, self.stack = [], up, front, coord, unit_cm, stack
+
+    def add(self, node):
+        self.nodes.append(node)
+        return node
+
+    def world(self, t):
+        """Each node's world 4×4 at time t, in the file's own axes and units."""
+        out = {}
+        for n in self.nodes:  # parents first
+            local = n.local(t)
+            out[n.name] = local if n.parent is None else out[n.parent.name] @ local
+        return out
+
+    def gltf_axes(self):
+        """The 3×3 that turns file coordinates into glTF's (+Y up, +Z front, +X right)."""
+        m = np.zeros((3, 3))
+        m[1, self.up[0]] = self.up[1]
+        m[2, self.front[0]] = self.front[1]
+        m[0, self.coord[0]] = self.coord[1]
+        return m
+
+    def text(self):
+        ids = {n.name: 1000 + i for i, n in enumerate(self.nodes)}
+        out = ["; FBX 7.4.0 project file", "FBXHeaderExtension:  {", "\tFBXHeaderVersion: 1003", "\tFBXVersion: 7400",
+               '\tCreator: "rotkey tests"', "}", "GlobalSettings:  {", "\tVersion: 1000", "\tProperties70:  {"]
+        for name, value in (("UpAxis", self.up[0]), ("UpAxisSign", self.up[1]), ("FrontAxis", self.front[0]),
+                            ("FrontAxisSign", self.front[1]), ("CoordAxis", self.coord[0]), ("CoordAxisSign", self.coord[1])):
+            out.append(f'\t\tP: "{name}", "int", "Integer", "",{value}')
+        out.append(f'\t\tP: "UnitScaleFactor", "double", "Number", "",{self.unit_cm!r}')
+        out += ["\t}", "}", "Objects:  {"]
+        vec = lambda v: ",".join(repr(float(x)) for x in v)  # noqa: E731
+        for n in self.nodes:
+            out += [f'\tModel: {ids[n.name]}, "Model::{n.name}", "{n.kind}" {{', "\t\tVersion: 232", "\t\tProperties70:  {",
+                    f'\t\t\tP: "RotationOrder", "enum", "", "",{ORDERS.index(n.order)}',
+                    '\t\t\tP: "RotationActive", "bool", "", "",1']
+            for prop, name in (("pre", "PreRotation"), ("post", "PostRotation"), ("rotation_offset", "RotationOffset"),
+                               ("rotation_pivot", "RotationPivot"), ("scaling_offset", "ScalingOffset"), ("scaling_pivot", "ScalingPivot")):
+                out.append(f'\t\t\tP: "{name}", "Vector3D", "Vector", "",{vec(n.props[prop])}')
+            for prop, name in (("translation", "Lcl Translation"), ("rotation", "Lcl Rotation"), ("scaling", "Lcl Scaling")):
+                out.append(f'\t\t\tP: "{name}", "{name}", "", "A",{vec(n.props[prop])}')
+            out += ["\t\t}", "\t}"]
+        out += [f'\tAnimationStack: 9000, "AnimStack::{self.stack}", "" {{', "\t}", '\tAnimationLayer: 9001, "AnimLayer::BaseLayer", "" {', "\t}"]
+        connections = ['\tC: "OO",9001,9000']
+        next_id = 10000
+        for n in self.nodes:
+            for what, letter, prop in (("translation", "T", "Lcl Translation"), ("rotation", "R", "Lcl Rotation"), ("scaling", "S", "Lcl Scaling")):
+                axes = [a for a in range(3) if (what, a) in n.curves]
+                if not axes:
+                    continue
+                node_id, next_id = next_id, next_id + 1
+                out += [f'\tAnimationCurveNode: {node_id}, "AnimCurveNode::{letter}", "" {{', "\t\tProperties70:  {"]
+                for a in range(3):
+                    out.append(f'\t\t\tP: "d|{"XYZ"[a]}", "Number", "", "A",{float(n.props[what][a])!r}')
+                out += ["\t\t}", "\t}"]
+                connections += [f'\tC: "OO",{node_id},9001', f'\tC: "OP",{node_id},{ids[n.name]}, "{prop}"']
+                for a in axes:
+                    curve_id, next_id = next_id, next_id + 1
+                    out += self.curve_text(curve_id, n.curves[(what, a)])
+                    connections.append(f'\tC: "OP",{curve_id},{node_id}, "d|{"XYZ"[a]}"')
+        out.append("}")
+        out.append("Connections:  {")
+        for n in self.nodes:
+            connections.insert(0, f'\tC: "OO",{ids[n.name]},{ids[n.parent.name] if n.parent else 0}')
+        out += connections + ["}", ""]
+        return "\n".join(out)
+
+    @staticmethod
+    def curve_text(curve_id, keys):
+        def bits(x):
+            return struct.unpack("<i", struct.pack("<f", x))[0]
+
+        flags, data = [], []
+        for k in keys:
+            if k.kind == CONSTANT:
+                f = 0x2
+            elif k.kind == LINEAR:
+                f = 0x4
+            else:
+                f = 0x8 | 0x400 | 0x800  # cubic, user tangents, broken
+            weights = 0
+            if k.right_weight is not None:
+                f |= 0x1000000
+                weights |= int(round(k.right_weight * 10000))
+            if k.next_left_weight is not None:
+                f |= 0x2000000
+                weights |= int(round(k.next_left_weight * 10000)) << 16
+            flags.append(f)
+            data += [bits(k.right_slope), bits(k.next_left_slope), weights if weights else bits(0.0), 0]
+        times = [round(k.time * TICKS) for k in keys]
+        values = [k.value for k in keys]
+        join = lambda xs: ",".join(str(x) for x in xs)  # noqa: E731
+        return [f'\tAnimationCurve: {curve_id}, "AnimCurve::", "" {{', "\t\tDefault: 0", "\t\tKeyVer: 4009",
+                f"\t\tKeyTime: *{len(times)} {{", f"\t\t\ta: {join(times)}", "\t\t}",
+                f"\t\tKeyValueFloat: *{len(values)} {{", f"\t\t\ta: {join(repr(float(np.float32(v))) for v in values)}", "\t\t}",
+                f"\t\tKeyAttrFlags: *{len(flags)} {{", f"\t\t\ta: {join(flags)}", "\t\t}",
+                f"\t\tKeyAttrDataFloat: *{len(data)} {{", f"\t\t\ta: {join(data)}", "\t\t}",
+                f"\t\tKeyAttrRefCount: *{len(keys)} {{", f"\t\t\ta: {join([1] * len(keys))}", "\t\t}", "\t}"]
