@@ -80,9 +80,10 @@ AnimCurve curveOf(const ufbx_anim_curve* curve, double default_value, double shi
     c.right_dy = key.right.dy;
     c.left_dx = key.left.dx;
     c.left_dy = key.left.dy;
-    // ufbx drops keys that go back in time; two at one time keep the later value, as FBX does.
+    // Two keys at one time keep the later value; a key that goes back in time is dropped (the
+    // curve's keys must increase: evaluation searches them).
     if (!out.keys.empty() && !(c.time > out.keys.back().time)) {
-      out.keys.back() = c;
+      if (c.time == out.keys.back().time) out.keys.back() = c;
       continue;
     }
     out.keys.push_back(c);
