@@ -17,10 +17,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   rotkey::Result<rotkey::io::FbxInput> input = rotkey::io::tracksFromFbx(scene.value(), {}, &warnings);
   if (!input.ok()) return 0;
   // As convert writes them, within 0.01 rad instead of its 0.01° to keep each run short.
-  rotkey::Clip gltf;
+  // JSON keys cannot hold per-angle curves either: they get slerp keys too.
+  rotkey::Clip gltf, json;
   for (const rotkey::Track& track : input.value().clip.tracks) {
     gltf.tracks.push_back(rotkey::expressTrack(track, {}, rotkey::OutputKind::kGltf, 0.01).track);
+    json.tracks.push_back(rotkey::expressTrack(track, track.format, rotkey::OutputKind::kKeyframes, 0.01).track);
   }
-  rotkey::fuzz::checkWrittenReadsAgain(gltf, input.value().asset.get(), input.value().clip);
+  rotkey::fuzz::checkWrittenReadsAgain(gltf, input.value().asset.get(), json);
   return 0;
 }
