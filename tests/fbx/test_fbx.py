@@ -14,10 +14,12 @@ from scipy.spatial.transform import Rotation
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from fbx_ascii import CONSTANT, CUBIC, LINEAR, ORDERS, Key, Node, Scene, frame_time  # noqa: E402
-from rotkey_test_support import assert_no_new_errors, run, validate  # noqa: E402
+from gltf_oracle import rotation_angles  # noqa: E402
+from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, run, validate  # noqa: E402
 from world_fk import gltf_skeleton  # noqa: E402
 
 ASSIMP_MODELS = "/usr/share/assimp/models/FBX"
+THREE_PLAYER = os.path.join(SOURCE_DIR, "tests", "validator", "three_play.mjs")
 
 
 def arm(order="XYZ", pre=(0, 0, 0), post=(0, 0, 0), **kw):
@@ -163,6 +165,20 @@ def test_standard_input_and_the_commands_that_read(tmp_path):
     assert (folder / "arm.glb").exists()
     code, _, err = run("convert", src, "-o", tmp_path / "x.fbx")
     assert code == 1 and "does not write it" in err
+
+
+def test_three_js_plays_the_output_as_rotkey_sample_says(tmp_path):
+    out, _ = convert(tmp_path, arm("ZYX", pre=(0, 30, 0), up=(2, 1), front=(1, -1), coord=(0, 1)))
+    at = ",".join(repr(float(t)) for t in np.round(np.linspace(0, 1, 101), 6))  # past its end three.js shows the rest pose
+    played = subprocess.run(["node", THREE_PLAYER, str(out), at], capture_output=True, timeout=300)
+    assert played.returncode == 0, played.stderr.decode()
+    three = json.loads(played.stdout)["Take 001"]
+    code, sampled, err = run("sample", out, "--at", at, "--json")
+    assert code == 0, err
+    tracks = [t for t in json.loads(sampled)["tracks"] if t["path"] == "rotation"]
+    assert len(tracks) == len(three) == 3
+    worst = max(np.degrees(rotation_angles(np.array(three[t["target"]]), np.array(t["values"]))).max() for t in tracks)
+    assert worst <= 1e-4, worst
 
 
 @pytest.mark.parametrize("name", ["huesitos", "animation_with_skeleton"])
