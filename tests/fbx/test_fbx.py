@@ -256,3 +256,30 @@ def test_left_handed_axes_need_keep_axes(tmp_path):
     assert code == 2 and "left-handed" in err and "--keep-axes" in err
     code, _, err = run("convert", src, "-o", tmp_path / "out.glb", "--keep-axes")
     assert code == 0, err
+
+
+def test_deep_cyclic_and_non_utf8_hierarchies(tmp_path):
+    deep = Scene()
+    parent = None
+    for i in range(1100):  # past the depth limit of 1024
+        parent = deep.add(Node(f"j{i}", parent, translation=(0, 1, 0)))
+    parent.curves[("rotation", 0)] = [Key(0, 0), Key(1, 90)]
+    cyclic = Scene()
+    a = cyclic.add(Node("A"))
+    cyclic.add(Node("B", a)).curves[("rotation", 0)] = [Key(0, 0), Key(1, 90)]
+    for name, text, message in (("deep", deep.text(), "depth limit"),
+                                ("cycle", cyclic.text().replace('\tC: "OO",1000,0', '\tC: "OO",1000,1001'), "Cyclic")):
+        src = tmp_path / f"{name}.fbx"
+        src.write_text(text)
+        code, _, err = run("convert", src, "-o", tmp_path / "out.glb")
+        assert code == 2 and message in err, err
+        assert not (tmp_path / "out.glb").exists()
+    latin = Scene()
+    latin.add(Node("Bone")).curves[("rotation", 0)] = [Key(0, 0), Key(1, 90)]
+    src = tmp_path / "latin1.fbx"
+    src.write_bytes(latin.text().replace("Model::Bone", "Model::B\udcffne").encode("utf-8", "surrogateescape"))
+    out, _ = convert(tmp_path, latin, name="unused")  # the same scene, valid names
+    code, _, err = run("convert", src, "-o", out)
+    assert code == 0, err
+    assert_no_new_errors(validate(out)[str(out)])
+    assert json.loads(run("inspect", out, "--json")[1])["animations"][0]["channels"][0]["target"] == "B\ufffdne"
