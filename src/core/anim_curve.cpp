@@ -12,14 +12,15 @@ namespace {
 double bezierParameterAt(double x1, double x2, double x) {
   const double a = 3 * x1 - 3 * x2 + 1, b = 3 * x2 - 6 * x1, c = 3 * x1;
   double lo = 0, hi = 1, s = x;
-  for (int i = 0; i < 60; ++i) {
+  for (int i = 0; i < 80; ++i) {
     const double f = ((a * s + b) * s + c) * s - x;
-    if (f == 0) return s;
+    // x(s) is within a few ulps of x: rounding allows no closer (and Newton then oscillates).
+    if (std::fabs(f) <= 4e-16) return s;
     if (f < 0) lo = s; else hi = s;
     const double df = (3 * a * s + 2 * b) * s + c;
     double next = df > 0 ? s - f / df : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::fabs(next - s) <= 1e-16) return next;
+    if (next == s || hi - lo <= 1e-16) return next;
     s = next;
   }
   return s;

@@ -197,3 +197,46 @@ class Scene:
                 f"\t\tKeyAttrFlags: *{len(flags)} {{", f"\t\t\ta: {join(flags)}", "\t\t}",
                 f"\t\tKeyAttrDataFloat: *{len(data)} {{", f"\t\t\ta: {join(data)}", "\t\t}",
                 f"\t\tKeyAttrRefCount: *{len(keys)} {{", f"\t\t\ta: {join([1] * len(keys))}", "\t\t}", "\t}"]
+
+
+def curve_values(keys, ts):
+    """curve_value at each of the times ts (arrays, the same formulas)."""
+    ts = np.asarray(ts, float)
+    times = np.array([k.time for k in keys])
+    values = np.array([k.value for k in keys])
+    out = np.empty(len(ts))
+    before, after = ts <= times[0], ts >= times[-1]
+    out[before], out[after] = values[0], values[-1]
+    inside = ~(before | after)
+    t = ts[inside]
+    i = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(keys) - 2)
+    h = times[i + 1] - times[i]
+    u = (t - times[i]) / h
+    kind = np.array([k.kind for k in keys])[i]
+    w0 = np.array([DEFAULT_WEIGHT if k.right_weight is None else round(k.right_weight, 4) for k in keys])[i]
+    w1 = np.array([DEFAULT_WEIGHT if k.next_left_weight is None else round(k.next_left_weight, 4) for k in keys])[i]
+    s0 = np.array([np.float32(k.right_slope) for k in keys], float)[i]
+    s1 = np.array([np.float32(k.next_left_slope) for k in keys], float)[i]
+    y0, y3 = values[i], values[i + 1]
+    y1, y2 = y0 + w0 * h * s0, y3 - w1 * h * s1
+    x1, x2 = w0, 1 - w1
+    lo, hi = np.zeros_like(u), np.ones_like(u)
+    for _ in range(60):
+        s = 0.5 * (lo + hi)
+        x = 3 * (1 - s) ** 2 * s * x1 + 3 * (1 - s) * s * s * x2 + s ** 3
+        lo, hi = np.where(x < u, s, lo), np.where(x < u, hi, s)
+    s = 0.5 * (lo + hi)
+    cubic = (1 - s) ** 3 * y0 + 3 * (1 - s) ** 2 * s * y1 + 3 * (1 - s) * s * s * y2 + s ** 3 * y3
+    out[inside] = np.where(kind == CONSTANT, y0, np.where(kind == LINEAR, y0 + (y3 - y0) * u, cubic))
+    return out
+
+
+def local_rotations(node, ts):
+    """The node's Rpre · R · Rpost⁻¹ at each of the times ts (scipy Rotations)."""
+    angles = np.stack([curve_values(node.curves[("rotation", a)], ts) if ("rotation", a) in node.curves
+                       else np.full(len(ts), float(node.props["rotation"][a])) for a in range(3)], axis=1)
+    order = node.order.lower()
+    r = Rotation.from_euler(order, angles[:, ["xyz".index(c) for c in order]], degrees=True)
+    pre = Rotation.from_euler("xyz", node.props["pre"], degrees=True)
+    post = Rotation.from_euler("xyz", node.props["post"], degrees=True)
+    return pre * r * post.inv()
