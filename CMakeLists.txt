@@ -53,6 +53,11 @@ endif()
 add_library(rotkey_ufbx STATIC "${ROTKEY_UFBX_DIR}/ufbx.c")
 target_include_directories(rotkey_ufbx SYSTEM PUBLIC "${ROTKEY_UFBX_DIR}")
 target_compile_options(rotkey_ufbx PRIVATE -w)
+# Its inflate shifts 64-bit words by more than 63 on x86-64 (which wraps); UFBX_UBSAN is its
+# own switch to mask the shifts instead, so that UndefinedBehaviorSanitizer can check it too.
+if(ROTKEY_SANITIZE OR ROTKEY_FUZZ)
+  target_compile_definitions(rotkey_ufbx PRIVATE UFBX_UBSAN)
+endif()
 # No threads, no file system of its own: rotkey hands it bytes it read (standard input too).
 target_compile_definitions(rotkey_ufbx PRIVATE UFBX_NO_STDIO)
 set_target_properties(rotkey_ufbx PROPERTIES C_STANDARD 99 POSITION_INDEPENDENT_CODE ON)

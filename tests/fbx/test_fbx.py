@@ -5,6 +5,7 @@ transform formula, computed here independently, puts them at dense times; Debian
 exports agree with assimp at their keys; bad input is refused with nothing written."""
 import json
 import os
+import resource
 import subprocess
 import sys
 
@@ -239,10 +240,14 @@ def test_truncated_generated_files_are_refused(tmp_path):
 
 
 def test_a_lying_array_count_stays_within_the_memory_limit(tmp_path):
+    if b"__asan_init" in open(os.environ["ROTKEY"], "rb").read():
+        pytest.skip("AddressSanitizer reserves terabytes of address space")
     text = arm().text().replace("KeyTime: *3 {", "KeyTime: *4000000000 {", 1)
     src = tmp_path / "huge.fbx"
     src.write_text(text)
-    done = subprocess.run(["bash", "-c", f'ulimit -v 4000000; "{os.environ["ROTKEY"]}" convert "{src}" -o "{tmp_path / "o.glb"}"'], capture_output=True, text=True)
+    limit = lambda: resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))  # noqa: E731
+    done = subprocess.run([os.environ["ROTKEY"], "convert", str(src), "-o", str(tmp_path / "o.glb")], capture_output=True, text=True,
+                          preexec_fn=limit)
     assert done.returncode in (0, 2), done.stderr  # ufbx reads the values present, not the count
     if done.returncode == 2:
         assert not (tmp_path / "o.glb").exists()
