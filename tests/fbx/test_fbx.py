@@ -14,7 +14,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from fbx_ascii import CONSTANT, CUBIC, LINEAR, ORDERS, Key, Node, Scene, frame_time  # noqa: E402
+from fbx_files import CONSTANT, CUBIC, LINEAR, ORDERS, Key, Node, Scene, frame_time  # noqa: E402
 from gltf_oracle import rotation_angles  # noqa: E402
 from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, run, validate  # noqa: E402
 from world_fk import gltf_skeleton  # noqa: E402
@@ -81,6 +81,17 @@ def check_world(scene, out, scale, tolerance_deg, times=None):
 def test_every_rotation_order_plays_the_fbx_formula(tmp_path, order):
     scene = arm(order, pre=(10, -20, 30), post=(5, 0, -15))
     out, _ = convert(tmp_path, scene, "--tolerance", "0.01")
+    check_world(scene, out, 0.01, 0.01)
+
+
+def test_binary_files_play_the_same(tmp_path):
+    scene = arm("ZXY", pre=(10, -20, 30), post=(5, 0, -15), up=(2, 1), front=(1, -1), coord=(0, 1))
+    src = tmp_path / "arm.fbx"
+    src.write_bytes(scene.binary())
+    out = tmp_path / "arm.glb"
+    code, _, err = run("convert", src, "-o", out, "--tolerance", "0.01")
+    assert code == 0, err
+    assert_no_new_errors(validate(out)[str(out)])
     check_world(scene, out, 0.01, 0.01)
 
 
@@ -273,7 +284,7 @@ def test_deep_cyclic_and_non_utf8_hierarchies(tmp_path):
     a = cyclic.add(Node("A"))
     cyclic.add(Node("B", a)).curves[("rotation", 0)] = [Key(0, 0), Key(1, 90)]
     for name, text, message in (("deep", deep.text(), "depth limit"),
-                                ("cycle", cyclic.text().replace('\tC: "OO",1000,0', '\tC: "OO",1000,1001'), "Cyclic")):
+                                ("cycle", cyclic.text().replace('C: "OO", 1000, 0', 'C: "OO", 1000, 1001'), "Cyclic")):
         src = tmp_path / f"{name}.fbx"
         src.write_text(text)
         code, _, err = run("convert", src, "-o", tmp_path / "out.glb")

@@ -1,4 +1,4 @@
-"""ASCII FBX 7.4 files with known curves, and their transforms computed analytically from the
+"""FBX 7.4 files (ASCII and binary) with known curves, and their transforms computed analytically from the
 FBX transform formula (FBX SDK, "Computing transformation matrices"), for the FBX tests.
 Shares no code with rotkey or ufbx.
 
@@ -121,28 +121,40 @@ class Scene:
         m[0, self.coord[0]] = self.coord[1]
         return m
 
-    def text(self):
+    def tree(self):
+        """The file as FBX nodes: (name, [typed property], [child]); a property is (type code,
+        value) with FBX's codes: S string, I int32, L int64, D double, and arrays i, l, f, d."""
         ids = {n.name: 1000 + i for i, n in enumerate(self.nodes)}
-        out = ["; FBX 7.4.0 project file", "FBXHeaderExtension:  {", "\tFBXHeaderVersion: 1003", "\tFBXVersion: 7400",
-               '\tCreator: "rotkey tests"', "}", "GlobalSettings:  {", "\tVersion: 1000", "\tProperties70:  {"]
-        for name, value in (("UpAxis", self.up[0]), ("UpAxisSign", self.up[1]), ("FrontAxis", self.front[0]),
-                            ("FrontAxisSign", self.front[1]), ("CoordAxis", self.coord[0]), ("CoordAxisSign", self.coord[1])):
-            out.append(f'\t\tP: "{name}", "int", "Integer", "",{value}')
-        out.append(f'\t\tP: "UnitScaleFactor", "double", "Number", "",{self.unit_cm!r}')
-        out += ["\t}", "}", "Objects:  {"]
-        vec = lambda v: ",".join(repr(float(x)) for x in v)  # noqa: E731
+
+        def P(name, kind, label, flags, *values):  # noqa: N802 (FBX's own node name)
+            return ("P", [("S", name), ("S", kind), ("S", label), ("S", flags), *values], [])
+
+        def vec(v):
+            return [("D", float(x)) for x in v]
+
+        settings = [P(name, "int", "Integer", "", ("I", value)) for name, value in (
+            ("UpAxis", self.up[0]), ("UpAxisSign", self.up[1]), ("FrontAxis", self.front[0]),
+            ("FrontAxisSign", self.front[1]), ("CoordAxis", self.coord[0]), ("CoordAxisSign", self.coord[1]))]
+        settings.append(P("UnitScaleFactor", "double", "Number", "", ("D", float(self.unit_cm))))
+        settings += [P("TimeMode", "enum", "", "", ("I", 6)), P("CustomFrameRate", "double", "Number", "", ("D", 30.0)),
+                     P("TimeSpanStart", "KTime", "Time", "", ("L", 0)),
+                     P("TimeSpanStop", "KTime", "Time", "", ("L", round(self.end() * TICKS)))]
+        objects = []
         for n in self.nodes:
-            out += [f'\tModel: {ids[n.name]}, "Model::{n.name}", "{n.kind}" {{', "\t\tVersion: 232", "\t\tProperties70:  {",
-                    f'\t\t\tP: "RotationOrder", "enum", "", "",{ORDERS.index(n.order)}',
-                    '\t\t\tP: "RotationActive", "bool", "", "",1']
+            props = [P("RotationOrder", "enum", "", "", ("I", ORDERS.index(n.order))), P("RotationActive", "bool", "", "", ("I", 1))]
             for prop, name in (("pre", "PreRotation"), ("post", "PostRotation"), ("rotation_offset", "RotationOffset"),
                                ("rotation_pivot", "RotationPivot"), ("scaling_offset", "ScalingOffset"), ("scaling_pivot", "ScalingPivot")):
-                out.append(f'\t\t\tP: "{name}", "Vector3D", "Vector", "",{vec(n.props[prop])}')
+                props.append(P(name, "Vector3D", "Vector", "", *vec(n.props[prop])))
             for prop, name in (("translation", "Lcl Translation"), ("rotation", "Lcl Rotation"), ("scaling", "Lcl Scaling")):
-                out.append(f'\t\t\tP: "{name}", "{name}", "", "A",{vec(n.props[prop])}')
-            out += ["\t\t}", "\t}"]
-        out += [f'\tAnimationStack: 9000, "AnimStack::{self.stack}", "" {{', "\t}", '\tAnimationLayer: 9001, "AnimLayer::BaseLayer", "" {', "\t}"]
-        connections = ['\tC: "OO",9001,9000']
+                props.append(P(name, name, "", "A", *vec(n.props[prop])))
+            objects.append(("Model", [("L", ids[n.name]), ("S", ("Model", n.name)), ("S", n.kind)],
+                            [("Version", [("I", 232)], []), ("Properties70", [], props)]))
+        stop = round(self.end() * TICKS)
+        objects.append(("AnimationStack", [("L", 9000), ("S", ("AnimStack", self.stack)), ("S", "")],
+                        [("Properties70", [], [P("LocalStop", "KTime", "Time", "", ("L", stop)), P("ReferenceStop", "KTime", "Time", "", ("L", stop))])]))
+        objects.append(("AnimationLayer", [("L", 9001), ("S", ("AnimLayer", "BaseLayer")), ("S", "")], []))
+        connections = [("C", [("S", "OO"), ("L", ids[n.name]), ("L", ids[n.parent.name] if n.parent else 0)], []) for n in self.nodes]
+        connections.append(("C", [("S", "OO"), ("L", 9001), ("L", 9000)], []))
         next_id = 10000
         for n in self.nodes:
             for what, letter, prop in (("translation", "T", "Lcl Translation"), ("rotation", "R", "Lcl Rotation"), ("scaling", "S", "Lcl Scaling")):
@@ -150,27 +162,24 @@ class Scene:
                 if not axes:
                     continue
                 node_id, next_id = next_id, next_id + 1
-                out += [f'\tAnimationCurveNode: {node_id}, "AnimCurveNode::{letter}", "" {{', "\t\tProperties70:  {"]
-                for a in range(3):
-                    out.append(f'\t\t\tP: "d|{"XYZ"[a]}", "Number", "", "A",{float(n.props[what][a])!r}')
-                out += ["\t\t}", "\t}"]
-                connections += [f'\tC: "OO",{node_id},9001', f'\tC: "OP",{node_id},{ids[n.name]}, "{prop}"']
+                objects.append(("AnimationCurveNode", [("L", node_id), ("S", ("AnimCurveNode", letter)), ("S", "")],
+                                [("Properties70", [], [P(f"d|{'XYZ'[a]}", "Number", "", "A", ("D", float(n.props[what][a]))) for a in range(3)])]))
+                connections += [("C", [("S", "OO"), ("L", node_id), ("L", 9001)], []),
+                                ("C", [("S", "OP"), ("L", node_id), ("L", ids[n.name]), ("S", prop)], [])]
                 for a in axes:
                     curve_id, next_id = next_id, next_id + 1
-                    out += self.curve_text(curve_id, n.curves[(what, a)])
-                    connections.append(f'\tC: "OP",{curve_id},{node_id}, "d|{"XYZ"[a]}"')
-        out.append("}")
-        out.append("Connections:  {")
-        for n in self.nodes:
-            connections.insert(0, f'\tC: "OO",{ids[n.name]},{ids[n.parent.name] if n.parent else 0}')
-        out += connections + ["}", ""]
-        return "\n".join(out)
+                    objects.append(self.curve_node(curve_id, n.curves[(what, a)]))
+                    connections.append(("C", [("S", "OP"), ("L", curve_id), ("L", node_id), ("S", f"d|{'XYZ'[a]}")], []))
+        header = ("FBXHeaderExtension", [], [("FBXHeaderVersion", [("I", 1003)], []), ("FBXVersion", [("I", 7400)], []),
+                                             ("Creator", [("S", "rotkey tests")], [])])
+        return [header, ("GlobalSettings", [], [("Version", [("I", 1000)], []), ("Properties70", [], settings)]),
+                ("Objects", [], objects), ("Connections", [], connections)]
+
+    def end(self):
+        return max([k.time for n in self.nodes for keys in n.curves.values() for k in keys] or [0.0])
 
     @staticmethod
-    def curve_text(curve_id, keys):
-        def bits(x):
-            return struct.unpack("<i", struct.pack("<f", x))[0]
-
+    def curve_node(curve_id, keys):
         flags, data = [], []
         for k in keys:
             if k.kind == CONSTANT:
@@ -187,16 +196,87 @@ class Scene:
                 f |= 0x2000000
                 weights |= int(round(k.next_left_weight * 10000)) << 16
             flags.append(f)
-            data += [bits(k.right_slope), bits(k.next_left_slope), weights if weights else bits(0.0), 0]
-        times = [round(k.time * TICKS) for k in keys]
-        values = [k.value for k in keys]
-        join = lambda xs: ",".join(str(x) for x in xs)  # noqa: E731
-        return [f'\tAnimationCurve: {curve_id}, "AnimCurve::", "" {{', "\t\tDefault: 0", "\t\tKeyVer: 4009",
-                f"\t\tKeyTime: *{len(times)} {{", f"\t\t\ta: {join(times)}", "\t\t}",
-                f"\t\tKeyValueFloat: *{len(values)} {{", f"\t\t\ta: {join(repr(float(np.float32(v))) for v in values)}", "\t\t}",
-                f"\t\tKeyAttrFlags: *{len(flags)} {{", f"\t\t\ta: {join(flags)}", "\t\t}",
-                f"\t\tKeyAttrDataFloat: *{len(data)} {{", f"\t\t\ta: {join(data)}", "\t\t}",
-                f"\t\tKeyAttrRefCount: *{len(keys)} {{", f"\t\t\ta: {join([1] * len(keys))}", "\t\t}", "\t}"]
+            # Four float32 a key: slopes, the packed weights (an integer's bits), velocities.
+            data += [struct.unpack("<i", struct.pack("<f", k.right_slope))[0], struct.unpack("<i", struct.pack("<f", k.next_left_slope))[0],
+                     weights, 0]
+        return ("AnimationCurve", [("L", curve_id), ("S", ("AnimCurve", "")), ("S", "")],
+                [("Default", [("D", 0.0)], []), ("KeyVer", [("I", 4009)], []),
+                 ("KeyTime", [("l", [round(k.time * TICKS) for k in keys])], []),
+                 ("KeyValueFloat", [("f", [k.value for k in keys])], []),
+                 ("KeyAttrFlags", [("i", flags)], []),
+                 ("KeyAttrDataFloat", [("f-bits", data)], []),
+                 ("KeyAttrRefCount", [("i", [1] * len(keys))], [])])
+
+    def text(self):
+        """ASCII FBX 7.4 (key attribute data as the integer bits of its floats, as 7.2+ writes it)."""
+        def value(code, v):
+            if code == "S":
+                return '"' + (f"{v[0]}::{v[1]}" if isinstance(v, tuple) else v) + '"'
+            if code == "D":
+                return repr(float(v))
+            return str(v)
+
+        def node(name, props, children, depth):
+            tab = "\t" * depth
+            arrays = [(c, v) for c, v in props if c in ("i", "l", "f", "d", "f-bits")]
+            if arrays:
+                code, values = arrays[0]
+                shown = [repr(float(np.float32(x))) for x in values] if code in ("f", "d") else [str(x) for x in values]
+                return [f"{tab}{name}: *{len(values)} {{", f"{tab}\ta: {','.join(shown)}", f"{tab}}}"]
+            line = f"{tab}{name}: " + ", ".join(value(c, v) for c, v in props)
+            if name == "P":
+                line = f"{tab}P: " + ", ".join(value(c, v) for c, v in props[:4]) + "," + ",".join(value(c, v) for c, v in props[4:])
+            if not children:
+                return [line] if props or name not in ("AnimationLayer",) else [line + " {", tab + "}"]
+            out = [line + " {" if props else f"{tab}{name}:  {{"]
+            for child in children:
+                out += node(*child, depth + 1)
+            return out + [tab + "}"]
+
+        lines = ["; FBX 7.4.0 project file"]
+        for top in self.tree():
+            lines += node(*top, 0)
+        return "\n".join(lines) + "\n"
+
+    def binary(self):
+        """Binary FBX 7.4: node records with 32-bit offsets, arrays uncompressed."""
+        def prop(code, v):
+            if code == "S":
+                raw = (v[1] + "\x00\x01" + v[0]) if isinstance(v, tuple) else v
+                raw = raw.encode("utf-8", "surrogateescape")
+                return b"S" + struct.pack("<I", len(raw)) + raw
+            if code in ("I", "L", "D"):
+                return code.encode() + struct.pack({"I": "<i", "L": "<q", "D": "<d"}[code], v)
+            if code == "f-bits":
+                payload = struct.pack(f"<{len(v)}i", *v)
+                return b"f" + struct.pack("<III", len(v), 0, len(payload)) + payload
+            fmt = {"i": "i", "l": "q", "f": "f", "d": "d"}[code]
+            payload = struct.pack(f"<{len(v)}{fmt}", *v)
+            return code.encode() + struct.pack("<III", len(v), 0, len(payload)) + payload
+
+        def record(name, props, children, offset):
+            body = b"".join(prop(c, v) for c, v in props)
+            head_len = 13 + len(name)
+            nested = b""
+            if children or not props:
+                at = offset + head_len + len(body)
+                for child in children:
+                    piece = record(*child, at)
+                    nested += piece
+                    at += len(piece)
+                nested += b"\x00" * 13
+            end = offset + head_len + len(body) + len(nested)
+            return struct.pack("<IIIB", end, len(props), len(body), len(name)) + name.encode() + body + nested
+
+        out = b"Kaydara FBX Binary  \x00\x1a\x00" + struct.pack("<I", 7400)
+        for top in self.tree():
+            out += record(*top, len(out))
+        out += b"\x00" * 13
+        # The footer as the SDK writes it (readers check little of it): an id, padding to 16
+        # bytes, the version, 120 zeros and a fixed magic.
+        out += bytes.fromhex("fabcab09d0c8d466b176fb831cf7267e") + b"\x00" * 4
+        out += b"\x00" * ((16 - len(out) % 16) % 16)
+        return out + struct.pack("<I", 7400) + b"\x00" * 120 + bytes.fromhex("f85a8c6adef5d97eece90ce3758f290b")
 
 
 def curve_values(keys, ts):
