@@ -97,7 +97,8 @@ def world_error(scene, output, rate=120):
     for i, t in enumerate(ts):
         fbx = scene.world(t)
         for node in scene.nodes:
-            worst = max(worst, np.linalg.norm(positions[world.names.index(node.name), i][:3, 3] - 0.01 * fbx[node.name][:3, 3]))
+            if node.name in world.names:  # Blender leaves some leaf joints out of its glTF
+                worst = max(worst, np.linalg.norm(positions[world.names.index(node.name), i][:3, 3] - 0.01 * fbx[node.name][:3, 3]))
     return worst
 
 
@@ -145,12 +146,14 @@ def main():
             spent = timed([GLTF_TRANSFORM, "resample", baked, chained, "--tolerance", f"{tolerance:.6g}"])
             error = true_error(scene, chained)
             if error <= 0.1:
+                kept = os.path.join(args.work, f"gltf-transform-{fps}-best.glb")
+                os.replace(chained, kept)
                 low, best = tolerance, (f"baked at {fps} fps, then gltf-transform resample --tolerance {tolerance:.3g}",
-                                        keys_of(chained), os.path.getsize(chained), error, bake + spent, world_error(scene, chained))
+                                        keys_of(kept), os.path.getsize(kept), error, bake + spent, kept)
             else:
                 high = tolerance
         if best:
-            rows.append(best)
+            rows.append(best[:5] + (world_error(scene, best[5]),))
         break
     # The usual chain for real: Blender 3.4 (Debian) imports the FBX and bakes it into glTF at
     # 30 fps, then gltf-transform resample at its default tolerance. Blender's bones have frames
@@ -163,7 +166,16 @@ def main():
         script = os.path.join(args.work, "bake.py")
         with open(script, "w") as f:
             f.write(BLENDER_BAKE)
-        spent = timed(["blender", "-b", "--factory-startup", "--python", script, "--", binary, blended])
+        if os.path.exists(blended):
+            os.remove(blended)
+        # Blender's Python is Debian's: its numpy is in dist-packages, not this interpreter's path.
+        env = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON")}
+        env["PYTHONPATH"] = "/usr/lib/python3/dist-packages"
+        start = time.perf_counter()
+        subprocess.run(["blender", "-b", "--factory-startup", "--python", script, "--", binary, blended], check=True, capture_output=True, env=env)
+        spent = time.perf_counter() - start
+        if not os.path.exists(blended):
+            sys.exit("bench/fbx.py: Blender wrote no glTF (python3-numpy is what its glTF exporter needs)")
         rows.append(("Blender 3.4 import, glTF export baked at 30 fps", keys_of(blended), os.path.getsize(blended), None, spent,
                      world_error(scene, blended)))
         chained = os.path.join(args.work, "blender-gltf-transform.glb")
