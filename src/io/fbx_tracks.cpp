@@ -310,6 +310,9 @@ Result<FbxInput> tracksFromFbx(const FbxScene& scene, const FbxConversion& conve
   for (const FbxStack& stack : scene.stacks) {
     std::string animation = stack.name;
     if (names_used[animation]++ > 0) animation += " (" + std::to_string(names_used[stack.name]) + ")";
+    if (stack.nodes.empty() && warnings != nullptr) {
+      warnings->push_back("animation stack \"" + stack.name + "\" animates no node's translation, rotation or scale; it is left out");
+    }
     for (const FbxNodeCurves& c : stack.nodes) {
       const NodeTransform& x = transforms[c.node];
       const FbxNode& n = scene.nodes[c.node];
@@ -426,7 +429,6 @@ Result<FbxInput> tracksFromFbx(const FbxScene& scene, const FbxConversion& conve
     out.notes.push_back("FBX: " + std::to_string(refined_tracks) + " translation or scale curves are not lines or unweighted cubics; keys inserted, within " +
                         formatNumberShort(refined_error) + " at the check points");
   }
-  (void)warnings;
   return out;
 }
 

@@ -264,6 +264,13 @@ def test_a_lying_array_count_stays_within_the_memory_limit(tmp_path):
         assert not (tmp_path / "o.glb").exists()
 
 
+def test_a_stack_that_moves_no_transform_is_left_out_with_a_warning(tmp_path):
+    src = os.path.join(ASSIMP_MODELS, "cubes_with_mirroring_and_pivot.fbx")
+    code, text, err = run("inspect", src)
+    assert code == 0, err
+    assert 'animation stack "Take 001" animates no node' in err and "0 animations" in text.decode()
+
+
 def test_left_handed_axes_need_keep_axes(tmp_path):
     scene = arm(up=(1, 1), front=(2, -1), coord=(0, 1))  # +X right, +Y up, -Z front: left-handed
     src = tmp_path / "left.fbx"

@@ -86,7 +86,8 @@ struct FbxInput {
 // keys where the curves are lines, holds or unweighted cubics, else keys inserted until
 // linear playback is within kFbxValueTolerance of the curve at every check point. Errors
 // (kInvalidInput) name the node: a spheric rotation order, an inheritance glTF cannot play, an
-// animated stack whose layers blend, left-handed axes without keep_axes.
+// animated stack whose layers blend, left-handed axes without keep_axes. Warnings: a stack
+// that animates no transform (left out).
 constexpr double kFbxValueTolerance = 1e-6;  // output units (metres by default)
 Result<FbxInput> tracksFromFbx(const FbxScene& scene, const FbxConversion& conversion, Warnings* warnings);
 
