@@ -157,6 +157,7 @@ def test_standard_input_and_the_commands_that_read(tmp_path):
     out = tmp_path / "stdin.glb"
     done = subprocess.run([os.environ["ROTKEY"], "convert", "-", "--from", "fbx", "-o", str(out)], input=src.read_bytes(), capture_output=True)
     assert done.returncode == 0, done.stderr
+    assert_no_new_errors(validate(out)[str(out)])
     code, text, err = run("sample", src, "--at", "0.5", "--json")
     assert code == 0, err
     assert json.loads(text)
@@ -170,11 +171,13 @@ def test_standard_input_and_the_commands_that_read(tmp_path):
     cubic = tmp_path / "cubic.glb"
     code, _, err = run("resample", src, "-o", cubic, "--tolerance", "0.05", "--output-interpolation", "cubicspline")
     assert code == 0, err
+    assert_no_new_errors(validate(cubic)[str(cubic)])
     check_world(scene, cubic, 0.01, 0.05)
     folder = tmp_path / "batch"
     code, _, err = run("batch", "convert", "-o", folder, src)
     assert code == 0, err
     assert (folder / "arm.glb").exists()
+    assert_no_new_errors(validate(folder / "arm.glb")[str(folder / "arm.glb")])
     code, _, err = run("convert", src, "-o", tmp_path / "x.fbx")
     assert code == 1 and "does not write it" in err
 
@@ -262,6 +265,8 @@ def test_a_lying_array_count_stays_within_the_memory_limit(tmp_path):
     assert done.returncode in (0, 2), done.stderr  # ufbx reads the values present, not the count
     if done.returncode == 2:
         assert not (tmp_path / "o.glb").exists()
+    else:
+        assert_no_new_errors(validate(tmp_path / "o.glb")[str(tmp_path / "o.glb")])
 
 
 def test_a_stack_that_moves_no_transform_is_left_out_with_a_warning(tmp_path):
@@ -279,6 +284,7 @@ def test_left_handed_axes_need_keep_axes(tmp_path):
     assert code == 2 and "left-handed" in err and "--keep-axes" in err
     code, _, err = run("convert", src, "-o", tmp_path / "out.glb", "--keep-axes")
     assert code == 0, err
+    assert_no_new_errors(validate(tmp_path / "out.glb")[str(tmp_path / "out.glb")])
 
 
 def test_deep_cyclic_and_non_utf8_hierarchies(tmp_path):
