@@ -3,6 +3,7 @@
 // goes on to the next one.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "rotkey/euler.hpp"
@@ -38,6 +39,12 @@ struct AnimCurve {
 
 // The curve at time t. Cost: a binary search and, on cubic segments, a few Newton steps.
 double evaluateCurve(const AnimCurve& curve, double t);
+// The same, the search starting at key *hint (the segment of the previous call) and updating
+// it: times that move forward cost O(1) each instead of a binary search. Any hint is right.
+double evaluateCurve(const AnimCurve& curve, double t, size_t* hint);
+// An upper bound of the curve's total variation within [t0, t1]: a Bézier segment varies no
+// more than its control polygon. Constant segments count their jump. Cost: two searches.
+double curveVariationBound(const AnimCurve& curve, double t0, double t1);
 
 // A rotation keyed as three angle curves (radians), in the order of `euler`'s sequence, played
 // as pre · R(angles) · post: what an FBX node's Lcl Rotation curves with its rotation order and
@@ -51,5 +58,11 @@ struct EulerCurves {
 
 // The rotation at time t (a unit quaternion).
 Quat evaluateEulerCurves(const EulerCurves& curves, double t);
+// The same with a search hint per angle (evaluateCurve's), for times that move forward.
+Quat evaluateEulerCurves(const EulerCurves& curves, double t, size_t (&hints)[3]);
+// An upper bound of the angle the rotation turns within [t0, t1]: the sum of the angles'
+// variation bounds (the pre- and post-rotations are fixed, and the angle between rotations is
+// invariant under them and subadditive over the three elementary turns).
+double eulerCurvesTurnBound(const EulerCurves& curves, double t0, double t1);
 
 }  // namespace rotkey

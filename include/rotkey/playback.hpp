@@ -47,6 +47,7 @@ class CurveCursor {
   std::vector<double> bezier_turn_bounds_;
   size_t bezier_bounds_begin_ = 0;
   WideSegmentCursor wide_;  // narrowSegmentsTurnLess's, in the curve's wide segments
+  size_t euler_keys_[3] = {0, 0, 0};  // kEulerCurves: each angle's key of the last sample
 };
 
 // A rotation track prepared for sampling: sign-continuous keys and spline controls are built

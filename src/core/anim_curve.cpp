@@ -26,17 +26,8 @@ double bezierParameterAt(double x1, double x2, double x) {
   return s;
 }
 
-}  // namespace
-
-double evaluateCurve(const AnimCurve& curve, double t) {
-  const std::vector<CurveKey>& keys = curve.keys;
-  if (keys.empty()) return curve.default_value;
-  if (!(t > keys.front().time)) return keys.front().value;
-  if (t >= keys.back().time) return keys.back().value;
-  const auto next = std::upper_bound(keys.begin(), keys.end(), t, [](double time, const CurveKey& k) { return time < k.time; });
-  const CurveKey& b = *next;
-  const CurveKey& a = *(next - 1);
-  if (t == a.time) return a.value;
+// The curve between keys a and b at t, a.time < t < b.time.
+double segmentValue(const CurveKey& a, const CurveKey& b, double t) {
   const double h = b.time - a.time;
   const double u = (t - a.time) / h;
   switch (a.to_next) {
@@ -54,9 +45,75 @@ double evaluateCurve(const AnimCurve& curve, double t) {
   return a.value;
 }
 
+// The index of the last key at or before t, for keys.front().time < t < keys.back().time.
+size_t keyBefore(const std::vector<CurveKey>& keys, double t) {
+  const auto next = std::upper_bound(keys.begin(), keys.end(), t, [](double time, const CurveKey& k) { return time < k.time; });
+  return static_cast<size_t>(next - keys.begin()) - 1;
+}
+
+// How far the segment from key k to key k + 1 can vary: its control polygon's length.
+double segmentVariationBound(const std::vector<CurveKey>& keys, size_t k) {
+  const CurveKey& a = keys[k];
+  const CurveKey& b = keys[k + 1];
+  if (a.to_next != CurveSegment::kCubic) return std::fabs(b.value - a.value);
+  const double y1 = a.value + a.right_dy, y2 = b.value - b.left_dy;
+  return std::fabs(y1 - a.value) + std::fabs(y2 - y1) + std::fabs(b.value - y2);
+}
+
+}  // namespace
+
+double evaluateCurve(const AnimCurve& curve, double t) {
+  const std::vector<CurveKey>& keys = curve.keys;
+  if (keys.empty()) return curve.default_value;
+  if (!(t > keys.front().time)) return keys.front().value;
+  if (t >= keys.back().time) return keys.back().value;
+  const size_t k = keyBefore(keys, t);
+  if (t == keys[k].time) return keys[k].value;
+  return segmentValue(keys[k], keys[k + 1], t);
+}
+
+double evaluateCurve(const AnimCurve& curve, double t, size_t* hint) {
+  const std::vector<CurveKey>& keys = curve.keys;
+  if (keys.empty()) return curve.default_value;
+  if (!(t > keys.front().time)) return keys.front().value;
+  if (t >= keys.back().time) return keys.back().value;
+  size_t k = *hint;
+  // The hint's segment or the next few; else a search.
+  if (k + 1 < keys.size() && t < keys[k].time && k > 0 && t >= keys[k - 1].time) {
+    --k;
+  } else {
+    int step = 0;
+    while (step < 4 && k + 1 < keys.size() && t >= keys[k + 1].time) ++k, ++step;
+    if (!(k + 1 < keys.size() && t >= keys[k].time && t < keys[k + 1].time)) k = keyBefore(keys, t);
+  }
+  *hint = k;
+  if (t == keys[k].time) return keys[k].value;
+  return segmentValue(keys[k], keys[k + 1], t);
+}
+
+double curveVariationBound(const AnimCurve& curve, double t0, double t1) {
+  const std::vector<CurveKey>& keys = curve.keys;
+  if (keys.size() < 2 || !(t1 > keys.front().time) || t0 >= keys.back().time) return 0;
+  const size_t first = t0 > keys.front().time ? keyBefore(keys, t0) : 0;
+  double bound = 0;
+  for (size_t k = first; k + 1 < keys.size() && keys[k].time < t1; ++k) bound += segmentVariationBound(keys, k);
+  return bound;
+}
+
 Quat evaluateEulerCurves(const EulerCurves& curves, double t) {
   const Vec3 angles(evaluateCurve(curves.angles[0], t), evaluateCurve(curves.angles[1], t), evaluateCurve(curves.angles[2], t));
   return quatNormalize(quatMultiply(quatMultiply(curves.pre, quatFromEuler(angles, curves.euler)), curves.post));
+}
+
+Quat evaluateEulerCurves(const EulerCurves& curves, double t, size_t (&hints)[3]) {
+  const Vec3 angles(evaluateCurve(curves.angles[0], t, &hints[0]), evaluateCurve(curves.angles[1], t, &hints[1]),
+                    evaluateCurve(curves.angles[2], t, &hints[2]));
+  return quatNormalize(quatMultiply(quatMultiply(curves.pre, quatFromEuler(angles, curves.euler)), curves.post));
+}
+
+double eulerCurvesTurnBound(const EulerCurves& curves, double t0, double t1) {
+  return curveVariationBound(curves.angles[0], t0, t1) + curveVariationBound(curves.angles[1], t0, t1) +
+         curveVariationBound(curves.angles[2], t0, t1);
 }
 
 }  // namespace rotkey

@@ -99,6 +99,7 @@ double RotationCurve::generalTurnBound(size_t k, CurveCursor& cursor) const {
       const Quat& b = bezierControlsOf(k + 1, cursor).b;
       return angularDistanceUpperBound(keys_[k], a) + angularDistanceUpperBound(a, b) + angularDistanceUpperBound(b, keys_[k + 1]);
     }
+    case Interpolation::kEulerCurves: return eulerCurvesTurnBound(*track_.euler_curves, track_.times[k], track_.times[k + 1]);
     default: return std::numeric_limits<double>::infinity();
   }
 }
@@ -158,7 +159,7 @@ Quat RotationCurve::insideSegment(size_t k, double u, CurveCursor& cursor) const
     case Interpolation::kEulerCurves: {
       const double t0 = track_.times[k], t1 = track_.times[k + 1];
       // The same sign as the segment's first key: the curve is continuous between keys.
-      return matchSign(keys_[k], evaluateEulerCurves(*track_.euler_curves, std::min(t0 + (t1 - t0) * u, t1)));
+      return matchSign(keys_[k], evaluateEulerCurves(*track_.euler_curves, std::min(t0 + (t1 - t0) * u, t1), cursor.euler_keys_));
     }
   }
   return keys_[k];

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "rotkey/anim_curve.hpp"
 #include "rotkey/rotation.hpp"
@@ -55,6 +56,79 @@ TEST(EulerCurves, PreAndPostWrapTheAngles) {
   const Quat q = evaluateEulerCurves(e, 0.0);
   const Quat expected = quatMultiply(quatMultiply(e.pre, inner), e.post);
   EXPECT_NEAR(std::fabs(quatDot(q, expected)), 1.0, 1e-15);
+}
+
+// A curve of every kind of segment, keys at uneven times: cubic weighted and not, linear, holds.
+AnimCurve mixedCurve(std::mt19937& rng, int keys) {
+  std::uniform_real_distribution<double> value(-2, 2), gap(0.05, 0.5), weight(0.05, 0.6);
+  AnimCurve c;
+  double t = 0;
+  for (int k = 0; k < keys; ++k, t += gap(rng)) {
+    const CurveSegment kind = static_cast<CurveSegment>(k % 4);
+    c.keys.push_back({t, value(rng), kind, 0, 0, 0, 0});
+  }
+  for (size_t k = 0; k + 1 < c.keys.size(); ++k) {
+    const double h = c.keys[k + 1].time - c.keys[k].time;
+    const double w0 = k % 3 ? h / 3 : weight(rng) * h, w1 = k % 5 ? h / 3 : weight(rng) * h;
+    c.keys[k].right_dx = w0;
+    c.keys[k].right_dy = w0 * value(rng) * 4;
+    c.keys[k + 1].left_dx = w1;
+    c.keys[k + 1].left_dy = w1 * value(rng) * 4;
+  }
+  return c;
+}
+
+TEST(AnimCurve, AHintedSearchAgreesWithTheBinaryOneFromAnyHint) {
+  std::mt19937 rng(3);
+  const AnimCurve c = mixedCurve(rng, 40);
+  std::uniform_real_distribution<double> time(-0.5, c.keys.back().time + 0.5);
+  size_t hint = 0;
+  for (int i = 0; i < 2000; ++i) {
+    // Forward runs, jumps back, and now and then a hint from another curve.
+    const double t = i % 7 ? time(rng) : c.keys[static_cast<size_t>(i) % c.keys.size()].time;
+    if (i % 97 == 0) hint = 1000;
+    EXPECT_EQ(evaluateCurve(c, t, &hint), evaluateCurve(c, t)) << t;
+  }
+  hint = 0;
+  for (double t = -0.1; t < c.keys.back().time + 0.1; t += 1e-3) ASSERT_EQ(evaluateCurve(c, t, &hint), evaluateCurve(c, t)) << t;
+}
+
+TEST(AnimCurve, TheVariationBoundHoldsOnEveryInterval) {
+  std::mt19937 rng(5);
+  const AnimCurve c = mixedCurve(rng, 31);  // a key pair for every tenth interval
+  const double end = c.keys.back().time;
+  std::uniform_real_distribution<double> time(-0.2, end + 0.2);
+  for (int i = 0; i < 300; ++i) {
+    double t0 = time(rng), t1 = time(rng);
+    if (t1 < t0) std::swap(t0, t1);
+    if (i % 10 == 0) t0 = c.keys[static_cast<size_t>(i / 10)].time, t1 = c.keys[static_cast<size_t>(i / 10) + 1].time;
+    double variation = 0, previous = evaluateCurve(c, t0);
+    for (int j = 1; j <= 400; ++j) {
+      const double v = evaluateCurve(c, t0 + (t1 - t0) * j / 400);
+      variation += std::fabs(v - previous);
+      previous = v;
+    }
+    EXPECT_LE(variation, curveVariationBound(c, t0, t1) * (1 + 1e-12) + 1e-12) << t0 << " " << t1;
+  }
+}
+
+TEST(EulerCurves, TheTurnBoundHoldsBetweenAnyTwoTimes) {
+  std::mt19937 rng(9);
+  EulerCurves e;
+  e.euler = {{{1, 2, 1}}, EulerFrame::kIntrinsic};
+  for (AnimCurve& a : e.angles) a = mixedCurve(rng, 25);
+  e.pre = quatFromAxisAngle(glm::normalize(Vec3(1, -2, 3)), 0.9);
+  e.post = quatFromAxisAngle(glm::normalize(Vec3(0, 1, 1)), -0.4);
+  std::uniform_real_distribution<double> time(0, 5);
+  for (int i = 0; i < 500; ++i) {
+    double t0 = time(rng), t1 = time(rng);
+    if (t1 < t0) std::swap(t0, t1);
+    const Quat q0 = evaluateEulerCurves(e, t0);
+    const double bound = eulerCurvesTurnBound(e, t0, t1);
+    for (int j = 1; j <= 50; ++j) {
+      EXPECT_LE(angularDistance(q0, evaluateEulerCurves(e, t0 + (t1 - t0) * j / 50)), bound + 1e-12) << t0 << " " << t1;
+    }
+  }
 }
 
 }  // namespace
