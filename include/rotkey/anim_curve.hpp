@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "rotkey/euler.hpp"
@@ -29,6 +31,10 @@ struct CurveKey {
   CurveSegment to_next = CurveSegment::kLinear;
   double right_dx = 0, right_dy = 0, left_dx = 0, left_dy = 0;
 };
+
+// The JSON keyframe format's names: "constant", "constant-next", "linear", "cubic".
+const char* curveSegmentName(CurveSegment segment);
+std::optional<CurveSegment> curveSegmentFromName(std::string_view name);
 
 // Keys in strictly increasing time; before the first and after the last key the end value
 // holds; with no keys, `default_value` holds.
@@ -60,6 +66,8 @@ struct EulerCurves {
 Quat evaluateEulerCurves(const EulerCurves& curves, double t);
 // The same with a search hint per angle (evaluateCurve's), for times that move forward.
 Quat evaluateEulerCurves(const EulerCurves& curves, double t, size_t (&hints)[3]);
+// Every angle's key times, merged: where a track of the curves has its keys.
+std::vector<double> eulerCurvesKeyTimes(const EulerCurves& curves);
 // An upper bound of the angle the rotation turns within [t0, t1]: the sum of the angles'
 // variation bounds (the pre- and post-rotations are fixed, and the angle between rotations is
 // invariant under them and subadditive over the three elementary turns).

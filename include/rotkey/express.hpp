@@ -22,7 +22,8 @@ struct ExpressedTrack {
 // The same motion in `format` (forced to quaternion for kGltf). Interpolations that do not
 // depend on the representation (step, slerp, nlerp, Bézier, squad) carry over exactly;
 // `linear` carries over only into the same representation (per-angle linear Euler stays
-// per-angle linear in the same order); CUBICSPLINE only into quaternions. Otherwise keys are
+// per-angle linear in the same order); CUBICSPLINE only into quaternions; Euler curves only
+// into JSON keyframes in their own convention. Otherwise keys are
 // inserted until slerp is within tolerance_rad of the input (refineToSlerp). Output
 // parameters are continuous over time (parametersFromQuat with the previous key); keys in the
 // input's own format are kept as written. Non-rotation tracks are returned unchanged.

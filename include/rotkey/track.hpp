@@ -62,7 +62,7 @@ struct Track {
   std::vector<double> in_tangents, out_tangents;
 
   // kEulerCurves: the curves themselves; `times` holds every angle's key times and `rotations`
-  // the curve there (`parameters` stays empty, `format` is the quaternion's).
+  // the curve there (`parameters` stays empty, `format` is the curves' Euler convention).
   std::shared_ptr<const EulerCurves> euler_curves;
 
   // How the keys were stored, for inspect: "VEC4 FLOAT", "VEC4 SHORT normalized", "JSON euler

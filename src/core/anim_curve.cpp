@@ -62,6 +62,23 @@ double segmentVariationBound(const std::vector<CurveKey>& keys, size_t k) {
 
 }  // namespace
 
+const char* curveSegmentName(CurveSegment segment) {
+  switch (segment) {
+    case CurveSegment::kConstant: return "constant";
+    case CurveSegment::kConstantNext: return "constant-next";
+    case CurveSegment::kLinear: return "linear";
+    case CurveSegment::kCubic: return "cubic";
+  }
+  return "";
+}
+
+std::optional<CurveSegment> curveSegmentFromName(std::string_view name) {
+  for (CurveSegment s : {CurveSegment::kConstant, CurveSegment::kConstantNext, CurveSegment::kLinear, CurveSegment::kCubic}) {
+    if (name == curveSegmentName(s)) return s;
+  }
+  return std::nullopt;
+}
+
 double evaluateCurve(const AnimCurve& curve, double t) {
   const std::vector<CurveKey>& keys = curve.keys;
   if (keys.empty()) return curve.default_value;
@@ -109,6 +126,16 @@ Quat evaluateEulerCurves(const EulerCurves& curves, double t, size_t (&hints)[3]
   const Vec3 angles(evaluateCurve(curves.angles[0], t, &hints[0]), evaluateCurve(curves.angles[1], t, &hints[1]),
                     evaluateCurve(curves.angles[2], t, &hints[2]));
   return quatNormalize(quatMultiply(quatMultiply(curves.pre, quatFromEuler(angles, curves.euler)), curves.post));
+}
+
+std::vector<double> eulerCurvesKeyTimes(const EulerCurves& curves) {
+  std::vector<double> times;
+  for (const AnimCurve& angle : curves.angles) {
+    for (const CurveKey& k : angle.keys) times.push_back(k.time);
+  }
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  return times;
 }
 
 double eulerCurvesTurnBound(const EulerCurves& curves, double t0, double t1) {

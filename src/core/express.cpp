@@ -18,7 +18,8 @@ bool carriesOver(const Track& in, const RotationFormat& format, OutputKind kind)
     case Interpolation::kLinear:
       return slerp_like_format || (kind == OutputKind::kKeyframes && format == in.format);
     case Interpolation::kCubicSpline: return format.representation == Representation::kQuaternion;
-    case Interpolation::kEulerCurves: return false;  // no output format keys per angle
+    // The JSON keyframe format keeps the curves in their own convention (euler-curves).
+    case Interpolation::kEulerCurves: return kind == OutputKind::kKeyframes && format == in.format;
   }
   return false;
 }

@@ -361,6 +361,7 @@ Result<FbxInput> tracksFromFbx(const FbxScene& scene, const FbxConversion& conve
           curves->pre = quatMultiply(x.axes, x.pre);
           curves->post = x.post;
           t.interpolation = Interpolation::kEulerCurves;
+          t.format = {Representation::kEuler, n.order};
           t.euler_curves = std::move(curves);
         }
         out.clip.tracks.push_back(std::move(t));

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "json_text.hpp"
+#include "rotkey/anim_curve.hpp"
 #include "rotkey/io/json.hpp"
 #include "rotkey/number_format.hpp"
 #include "rotkey/rotation.hpp"
@@ -40,14 +41,17 @@ class TrackReader {
     if (!track_.is_object()) return fail(pointer_, "a track must be an object, got " + typeName(track_));
     static const std::set<std::string> kKnown = {
         "target", "path", "rotation", "order", "unit", "frame", "layout", "times", "fps",
-        "values", "interpolation", "animation", "in_tangents", "out_tangents"};
+        "values", "interpolation", "animation", "in_tangents", "out_tangents", "curves", "pre_rotation", "post_rotation"};
     for (const auto& item : track_.items()) {
       if (!kKnown.count(item.key())) return fail(child(pointer_, item.key()), "unknown key \"" + item.key() + "\"");
     }
-    if (!readTarget() || !readPath() || !readAnimation() || !readFormat() ||
-        !readInterpolation() || !readTimes() || !readValues() || !readTangents()) {
-      return error_;
+    if (!readTarget() || !readPath() || !readAnimation() || !readFormat() || !readInterpolation()) return error_;
+    if (out_.interpolation != Interpolation::kEulerCurves) {
+      for (const char* key : {"curves", "pre_rotation", "post_rotation"}) {
+        if (find(key) != nullptr) return fail(child(pointer_, key), std::string(key) + " is only for interpolation \"euler-curves\"");
+      }
     }
+    if (out_.interpolation == Interpolation::kEulerCurves ? !readCurves() : !(readTimes() && readValues() && readTangents())) return error_;
     out_.storage = out_.path == Path::kRotation ? "JSON " + representationName(out_.format) +
                        (out_.format.representation == Representation::kEuler ? " " + toString(out_.format.euler.sequence) : "")
                    : "JSON";
@@ -193,10 +197,10 @@ class TrackReader {
         {"step", Interpolation::kStep},       {"linear", Interpolation::kLinear},
         {"slerp", Interpolation::kSlerp},     {"bezier", Interpolation::kBezier},
         {"squad", Interpolation::kSquad},     {"nlerp", Interpolation::kNlerp},
-        {"cubicspline", Interpolation::kCubicSpline}};
+        {"cubicspline", Interpolation::kCubicSpline}, {"euler-curves", Interpolation::kEulerCurves}};
     auto it = kByName.find(name);
     if (it == kByName.end()) {
-      return failed(child(pointer_, "interpolation"), "unknown interpolation \"" + name + "\" (use step, linear, slerp, bezier, squad, nlerp or cubicspline)");
+      return failed(child(pointer_, "interpolation"), "unknown interpolation \"" + name + "\" (use step, linear, slerp, bezier, squad, nlerp, cubicspline or euler-curves)");
     }
     out_.interpolation = it->second;
     if (!rotation && it->second != Interpolation::kStep && it->second != Interpolation::kLinear &&
@@ -206,6 +210,9 @@ class TrackReader {
     if (it->second == Interpolation::kCubicSpline && rotation &&
         out_.format.representation != Representation::kQuaternion) {
       return failed(child(pointer_, "interpolation"), "cubicspline tangents are only defined for quaternion rotations");
+    }
+    if (it->second == Interpolation::kEulerCurves && out_.format.representation != Representation::kEuler) {
+      return failed(child(pointer_, "interpolation"), "euler-curves are angle curves: the track's rotation must be euler or fixed");
     }
     return true;
   }
@@ -237,21 +244,25 @@ class TrackReader {
       for (size_t k = 0; k < count; ++k) out_.times[k] = static_cast<double>(k) / rate;
       return true;
     }
-    const std::string where = child(pointer_, "times");
-    if (!times->is_array()) return failed(where, "times must be an array, got " + typeName(*times));
-    if (times->empty()) return failed(where, "times is empty; a track needs at least one key");
-    out_.times.reserve(times->size());
-    for (size_t k = 0; k < times->size(); ++k) {
-      const json& t = (*times)[k];
+    return readTimeArray(*times, child(pointer_, "times"), &out_.times);
+  }
+
+  // Key times: a non-empty array of finite numbers >= 0, strictly increasing.
+  bool readTimeArray(const json& times, const std::string& where, std::vector<double>* out) {
+    if (!times.is_array()) return failed(where, "times must be an array, got " + typeName(times));
+    if (times.empty()) return failed(where, "times is empty; a track needs at least one key");
+    out->reserve(times.size());
+    for (size_t k = 0; k < times.size(); ++k) {
+      const json& t = times[k];
       const std::string at = child(where, k);
       if (!t.is_number()) return failed(at, "time must be a number, got " + typeName(t));
       const double value = t.get<double>();
       if (!std::isfinite(value)) return failed(at, "time is not finite");
       if (value < 0) return failed(at, "time " + formatNumber(value) + " is negative");
-      if (k > 0 && !(value > out_.times.back())) {
-        return failed(at, "times must increase strictly: " + formatNumber(value) + " follows " + formatNumber(out_.times.back()));
+      if (k > 0 && !(value > out->back())) {
+        return failed(at, "times must increase strictly: " + formatNumber(value) + " follows " + formatNumber(out->back()));
       }
-      out_.times.push_back(value);
+      out->push_back(value);
     }
     return true;
   }
@@ -393,6 +404,106 @@ class TrackReader {
     for (size_t k = 0; k < n; ++k) {
       if (!readNumbers((*values)[k], child(where, k), out_.width, &out_.values[k * out_.width], pathName(out_.path))) return false;
     }
+    return true;
+  }
+
+  // interpolation "euler-curves": three angle curves with keys of their own, and the fixed
+  // rotations around them. The track's keys are where any curve has one.
+  bool readCurves() {
+    for (const char* key : {"times", "fps", "values", "in_tangents", "out_tangents"}) {
+      if (find(key) != nullptr) return failed(child(pointer_, key), std::string(key) + " is not used by interpolation \"euler-curves\": each curve has its own keys");
+    }
+    const json* curves = find("curves");
+    const std::string where = child(pointer_, "curves");
+    if (curves == nullptr) return failed(pointer_, "missing \"curves\" (three angle curves, in the order of the axes) for interpolation \"euler-curves\"");
+    if (!curves->is_array() || curves->size() != 3) {
+      return failed(where, "curves must be an array of three angle curves, in the order of the axes, got " +
+                               (curves->is_array() ? std::to_string(curves->size()) + " items" : typeName(*curves)));
+    }
+    auto e = std::make_shared<EulerCurves>();
+    e->euler = out_.format.euler;
+    for (size_t a = 0; a < 3; ++a) {
+      if (!readCurve((*curves)[a], child(where, a), &e->angles[a])) return false;
+    }
+    if (!readFixedRotation("pre_rotation", &e->pre) || !readFixedRotation("post_rotation", &e->post)) return false;
+    out_.times = eulerCurvesKeyTimes(*e);
+    out_.rotations.reserve(out_.times.size());
+    for (double t : out_.times) out_.rotations.push_back(evaluateEulerCurves(*e, t));
+    out_.euler_curves = std::move(e);
+    return true;
+  }
+
+  // One angle curve: {"times", "values", "segments", "tangents"}, angles and tangent heights in
+  // the track's unit.
+  bool readCurve(const json& value, const std::string& where, AnimCurve* curve) {
+    if (!value.is_object()) return failed(where, "an angle curve must be an object with times, values and segments, got " + typeName(value));
+    for (const auto& item : value.items()) {
+      if (item.key() != "times" && item.key() != "values" && item.key() != "segments" && item.key() != "tangents") {
+        return failed(child(where, item.key()), "unknown key \"" + item.key() + "\" (an angle curve has times, values, segments and tangents)");
+      }
+    }
+    const auto member = [&](const char* key) -> const json* {
+      auto it = value.find(key);
+      return it == value.end() ? nullptr : &*it;
+    };
+    const json* times = member("times");
+    const json* values = member("values");
+    const json* segments = member("segments");
+    if (times == nullptr || values == nullptr || segments == nullptr) {
+      return failed(where, std::string("missing \"") + (times == nullptr ? "times" : values == nullptr ? "values" : "segments") + "\" in an angle curve");
+    }
+    std::vector<double> key_times;
+    if (!readTimeArray(*times, child(where, "times"), &key_times)) return false;
+    const size_t n = key_times.size();
+    std::vector<double> angles(n);
+    if (!readNumbers(*values, child(where, "values"), n, angles.data(), "values (one angle per time)")) return false;
+    if (!segments->is_string() && !(segments->is_array() && segments->size() == n)) {
+      return failed(child(where, "segments"), "segments must be a name or an array with one name per key (" + std::to_string(n) + ")");
+    }
+    curve->keys.resize(n);
+    bool cubic = false;
+    for (size_t k = 0; k < n; ++k) {
+      CurveKey& key = curve->keys[k];
+      key.time = key_times[k];
+      key.value = angles[k] * angle_scale_;
+      if (!unit_given_) largest_unitless_angle_ = std::max(largest_unitless_angle_, std::fabs(key.value));
+      const json& name = segments->is_string() ? *segments : (*segments)[k];
+      const std::string at = segments->is_string() ? child(where, "segments") : child(child(where, "segments"), k);
+      const std::optional<CurveSegment> segment = name.is_string() ? curveSegmentFromName(name.get<std::string>()) : std::nullopt;
+      if (!segment) return failed(at, "a segment is constant, constant-next, linear or cubic, got " + (name.is_string() ? "\"" + name.get<std::string>() + "\"" : typeName(name)));
+      key.to_next = *segment;
+      cubic = cubic || (*segment == CurveSegment::kCubic && k + 1 < n);
+    }
+    const json* tangents = member("tangents");
+    if (tangents == nullptr) {
+      if (cubic) return failed(where, "missing \"tangents\" ([in dt, in angle, out dt, out angle] per key) for cubic segments");
+      return true;
+    }
+    const std::string at = child(where, "tangents");
+    if (!tangents->is_array() || tangents->size() != n) return failed(at, "tangents must be an array with one [in dt, in angle, out dt, out angle] per key (" + std::to_string(n) + ")");
+    for (size_t k = 0; k < n; ++k) {
+      double t[4];
+      if (!readNumbers((*tangents)[k], child(at, k), 4, t, "tangent")) return false;
+      if (t[0] < 0 || t[2] < 0) return failed(child(at, k), "a tangent's time offset must be >= 0 (in dt, out dt), got " + formatNumber(std::min(t[0], t[2])));
+      CurveKey& key = curve->keys[k];
+      key.left_dx = t[0];
+      key.left_dy = t[1] * angle_scale_;
+      key.right_dx = t[2];
+      key.right_dy = t[3] * angle_scale_;
+    }
+    return true;
+  }
+
+  // A fixed rotation around the curves, a quaternion [x, y, z, w] (normalised); the identity
+  // when absent.
+  bool readFixedRotation(const char* key, Quat* q) {
+    const json* value = find(key);
+    if (value == nullptr) return true;
+    double c[4];
+    if (!readNumbers(*value, child(pointer_, key), 4, c, key)) return false;
+    const Quat raw(c[3], c[0], c[1], c[2]);
+    if (quatLength(raw) < 1e-12) return failed(child(pointer_, key), std::string(key) + " has zero length");
+    *q = quatNormalize(raw);
     return true;
   }
 

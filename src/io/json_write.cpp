@@ -1,5 +1,6 @@
 #include <cstdio>
 
+#include "rotkey/anim_curve.hpp"
 #include "rotkey/io/json.hpp"
 #include "rotkey/number_format.hpp"
 
@@ -80,6 +81,65 @@ void appendQuatArray(std::string& out, const Quat& q, const JsonWriteOptions& op
   appendArray(out, options.quaternion_wxyz ? wxyz : xyzw, 4);
 }
 
+// One angle curve of an euler-curves track: its keys, how each goes on, and the Bézier
+// controls' offsets where a segment is cubic; angles in the output unit.
+void appendCurve(std::string& out, const AnimCurve& curve, const JsonWriteOptions& options) {
+  const double to_unit = options.unit == AngleUnit::kDegrees ? 180.0 / kPi : 1.0;
+  // A curve without keys holds its default: one key says the same.
+  const std::vector<CurveKey> held = {CurveKey{0.0, curve.default_value, CurveSegment::kConstant}};
+  const std::vector<CurveKey>& keys = curve.keys.empty() ? held : curve.keys;
+  const auto list = [&](const auto& each) {
+    for (size_t k = 0; k < keys.size(); ++k) {
+      if (k > 0) out += ", ";
+      each(keys[k]);
+    }
+  };
+  out += "{\n          \"times\": [";
+  list([&](const CurveKey& k) { out += formatNumber(k.time); });
+  out += "],\n          \"values\": [";
+  list([&](const CurveKey& k) { out += formatNumberRounded(k.value * to_unit); });
+  bool same = true, cubic = false;
+  for (size_t k = 0; k < keys.size(); ++k) {
+    same = same && keys[k].to_next == keys[0].to_next;
+    cubic = cubic || (keys[k].to_next == CurveSegment::kCubic && k + 1 < keys.size());
+  }
+  out += "],\n          \"segments\": ";
+  if (same) {
+    out += quoted(curveSegmentName(keys[0].to_next));
+  } else {
+    out += '[';
+    list([&](const CurveKey& k) { out += quoted(curveSegmentName(k.to_next)); });
+    out += ']';
+  }
+  if (cubic) {
+    out += ",\n          \"tangents\": [";
+    list([&](const CurveKey& k) {
+      out += '[' + formatNumber(k.left_dx) + ", " + formatNumberRounded(k.left_dy * to_unit) + ", " + formatNumber(k.right_dx) + ", " +
+             formatNumberRounded(k.right_dy * to_unit) + ']';
+    });
+    out += ']';
+  }
+  out += "\n        }";
+}
+
+// The rest of an euler-curves track: the fixed rotations (where not the identity) and the curves.
+void appendEulerCurves(std::string& out, const EulerCurves& curves, const JsonWriteOptions& options) {
+  const auto fixed = [&](const char* key, const Quat& q) {
+    if (q == identityQuat()) return;
+    const double xyzw[4] = {q.x, q.y, q.z, q.w};
+    out += std::string(",\n      \"") + key + "\": ";
+    appendArray(out, xyzw, 4);
+  };
+  fixed("pre_rotation", curves.pre);
+  fixed("post_rotation", curves.post);
+  out += ",\n      \"curves\": [";
+  for (int a = 0; a < 3; ++a) {
+    out += a > 0 ? ",\n        " : "\n        ";
+    appendCurve(out, curves.angles[a], options);
+  }
+  out += "\n      ]";
+}
+
 void appendTrack(std::string& out, const Track& track, const JsonWriteOptions& options) {
   out += "    {\n      \"target\": ";
   out += track.target.empty() ? std::to_string(track.node) : quoted(track.target);
@@ -93,6 +153,11 @@ void appendTrack(std::string& out, const Track& track, const JsonWriteOptions& o
     if (hasAngles(r)) out += std::string(",\n      \"unit\": ") + (options.unit == AngleUnit::kDegrees ? "\"deg\"" : "\"rad\"");
   }
   out += ",\n      \"interpolation\": " + quoted(interpolationName(track.interpolation));
+  if (track.interpolation == Interpolation::kEulerCurves && track.euler_curves) {
+    appendEulerCurves(out, *track.euler_curves, options);
+    out += "\n    }";
+    return;
+  }
   out += ",\n      \"times\": [";
   for (size_t k = 0; k < track.times.size(); ++k) {
     if (k > 0) out += ", ";

@@ -16,6 +16,15 @@ VALIDATOR = jsonschema.Draft202012Validator(SCHEMA)
 TRACK = SCHEMA["$defs"]["track"]["properties"]
 
 
+# A track of three angle curves (interpolation "euler-curves"), as FBX keys them.
+CURVES_TRACK = {"target": "J", "rotation": "fixed", "order": "ZXY", "unit": "deg", "interpolation": "euler-curves",
+                "pre_rotation": [0, 0.3826834323650898, 0, 0.9238795325112867],
+                "curves": [{"times": [0, 0.5, 1], "values": [0, 45, 10], "segments": ["cubic", "linear", "linear"],
+                            "tangents": [[0, 0, 0.1667, 30], [0.1, 5, 0.1667, 0], [0.1667, 0, 0, 0]]},
+                           {"times": [0.25], "values": [5], "segments": "constant"},
+                           {"times": [0, 1], "values": [0, 90], "segments": "constant-next"}]}
+
+
 def reader_accepts(tmp_path, document):
     path = write_json(tmp_path / "doc.json", document)
     code, _, err = run("convert", path, "-o", tmp_path / "out.json")
@@ -66,6 +75,8 @@ def test_other_enums_are_what_the_reader_accepts(tmp_path, key):
         elif key == "layout":
             track.update(rotation="matrix", values=[[1, 0, 0, 0, 1, 0, 0, 0, 1]] * 2, layout=value)
             del track["order"]
+        elif key == "interpolation" and value == "euler-curves":
+            track = copy.deepcopy(CURVES_TRACK)
         elif key == "interpolation" and value == "cubicspline":
             track.update(rotation="quaternion", values=[[0, 0, 0, 1]] * 2, in_tangents=[[0, 0, 0, 0]] * 2, out_tangents=[[0, 0, 0, 0]] * 2, interpolation=value)
             del track["order"]
@@ -96,7 +107,49 @@ def test_structural_rules_agree(tmp_path):
         document = copy.deepcopy(good)
         mutate(document)
         variants.append(document)
+    curves = {"version": 1, "tracks": [CURVES_TRACK]}
+    for mutate in [
+        lambda t: t.update(rotation="quaternion"),
+        lambda t: t.update(times=[0]),
+        lambda t: t.update(values=[[0, 0, 0]]),
+        lambda t: t.update(curves=t["curves"][:2]),
+        lambda t: t.update(pre_rotation=[0, 0, 1]),
+        lambda t: t.pop("curves"),
+        lambda t: t["curves"][0].pop("segments"),
+        lambda t: t["curves"][0].update(segments="bezier"),
+        lambda t: t["curves"][0].update(extra=1),
+        lambda t: t["curves"][0].update(times=[]),
+        lambda t: t["curves"][0]["tangents"][1].__setitem__(0, -0.1),
+        lambda t: t["curves"][1].update(values=["5"]),
+    ]:
+        document = copy.deepcopy(curves)
+        mutate(document["tracks"][0])
+        variants.append(document)
+    on_slerp = copy.deepcopy(good)
+    on_slerp["tracks"][0]["curves"] = CURVES_TRACK["curves"]
+    variants.append(on_slerp)
     assert VALIDATOR.is_valid(good) and reader_accepts(tmp_path, good)[0]
+    assert VALIDATOR.is_valid(curves) and reader_accepts(tmp_path, curves)[0]
     for document in variants:
         assert not VALIDATOR.is_valid(document), document
         assert not reader_accepts(tmp_path, document)[0], document
+
+
+@pytest.mark.parametrize("mutate, where", [
+    (lambda t: t["curves"][0].update(segments=["cubic", "linear"]), "/tracks/0/curves/0/segments"),
+    (lambda t: t["curves"][0]["segments"].__setitem__(2, 7), "/tracks/0/curves/0/segments/2"),
+    (lambda t: t["curves"][0].pop("tangents"), "/tracks/0/curves/0"),
+    (lambda t: t["curves"][0]["tangents"].pop(), "/tracks/0/curves/0/tangents"),
+    (lambda t: t["curves"][2].update(times=[0, 0]), "/tracks/0/curves/2/times/1"),
+    (lambda t: t["curves"][2].update(values=[0, None]), "/tracks/0/curves/2/values/1"),
+    (lambda t: t.update(pre_rotation=[0, 0, 0, 0]), "/tracks/0/pre_rotation"),
+])
+def test_curve_rules_the_schema_cannot_say_name_the_place(tmp_path, mutate, where):
+    document = {"version": 1, "tracks": [copy.deepcopy(CURVES_TRACK)]}
+    mutate(document["tracks"][0])
+    path = tmp_path / "doc.json"
+    path.write_text(json.dumps(document))
+    out = tmp_path / "out.glb"
+    code, _, err = run("convert", path, "-o", out)
+    assert code == 2 and where in err, err
+    assert not out.exists()

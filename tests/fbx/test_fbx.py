@@ -14,7 +14,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from fbx_files import CONSTANT, CUBIC, LINEAR, ORDERS, Key, Node, Scene, frame_time  # noqa: E402
+from fbx_files import CONSTANT, CUBIC, LINEAR, ORDERS, Key, Node, Scene, frame_time, local_rotations  # noqa: E402
 from gltf_oracle import rotation_angles  # noqa: E402
 from rotkey_test_support import SOURCE_DIR, assert_no_new_errors, run, validate  # noqa: E402
 from world_fk import gltf_skeleton  # noqa: E402
@@ -148,6 +148,56 @@ def test_linear_euler_keys_stay_linear_euler_in_json(tmp_path):
     assert len(track["times"]) == 3 and track["interpolation"] == "linear" and track["order"] == "ZXY"
     code, inspect, _ = run("inspect", src)
     assert "linear" in inspect.decode() and "FBX Lcl Rotation ZXY" in inspect.decode()
+
+
+def sampled(path, times):
+    """`rotkey sample` of every rotation track, by target (xyzw rows)."""
+    code, text, err = run("sample", path, "--at", ",".join(repr(float(t)) for t in times), "--json")
+    assert code == 0, err
+    return {t["target"]: np.array(t["values"]) for t in json.loads(text)["tracks"] if t["path"] == "rotation"}
+
+
+@pytest.mark.parametrize("unit", ["rad", "deg"])
+def test_cubic_euler_curves_stay_curves_in_json(tmp_path, unit):
+    import jsonschema
+    scene = arm("ZXY", pre=(10, -20, 30), post=(5, 0, -15))
+    src = tmp_path / "arm.fbx"
+    src.write_text(scene.text())
+    out = tmp_path / "arm.json"
+    code, _, err = run("convert", src, "-o", out, "--unit", unit)
+    assert code == 0, err
+    doc = json.loads(out.read_text())
+    jsonschema.Draft202012Validator(json.load(open(os.path.join(SOURCE_DIR, "docs", "keyframes.schema.json")))).validate(doc)
+    tracks = {t["target"]: t for t in doc["tracks"] if t.get("path", "rotation") == "rotation"}
+    shoulder = tracks["Shoulder"]
+    assert shoulder["interpolation"] == "euler-curves" and shoulder["rotation"] == "fixed" and shoulder["order"] == "ZXY"
+    assert "pre_rotation" in shoulder and "post_rotation" in shoulder and "times" not in shoulder
+    # The curves as the file keys them: the X angle's keys, cubic then linear, its weighted tangent.
+    x = shoulder["curves"]["ZXY".index("X")]
+    assert x["times"] == [0, frame_time(12), frame_time(30)] and x["segments"] == ["cubic", "cubic", "linear"]
+    assert np.isclose(x["tangents"][1][2], 0.6 * (frame_time(30) - frame_time(12)))
+    assert tracks["Elbow"]["interpolation"] == "euler-curves" and tracks["Root"]["interpolation"] == "linear"
+    # Between keys the JSON plays the FBX formula, as the FBX does.
+    times = np.linspace(0, 1, 241)
+    from_json, from_fbx = sampled(out, times), sampled(src, times)
+    for node in scene.nodes[1:3]:
+        expected = local_rotations(node, times).as_quat()
+        assert np.degrees(rotation_angles(from_json[node.name], expected)).max() <= 1e-4  # the file's float32 keys
+        assert np.degrees(rotation_angles(from_json[node.name], from_fbx[node.name])).max() <= 1e-9
+    # And it converts to the same glTF keys as the FBX itself.
+    glb_json, glb_fbx = tmp_path / "from-json.glb", tmp_path / "from-fbx.glb"
+    for source, target in ((out, glb_json), (src, glb_fbx)):
+        code, _, err = run("convert", source, "-o", target)
+        assert code == 0, err
+    a, b = sampled(glb_json, times), sampled(glb_fbx, times)
+    for name in ("Shoulder", "Elbow"):
+        assert np.degrees(rotation_angles(a[name], b[name])).max() <= 1e-9
+    # Another convention cannot carry per-angle curves: slerp keys within the tolerance, said with -v.
+    other = tmp_path / "xyz.json"
+    code, _, err = run("convert", src, "-o", other, "--rotation", "fixed", "--order", "XYZ", "-v")
+    assert code == 0 and "euler-curves keys cannot be carried" in err, err
+    written = [t for t in json.loads(other.read_text())["tracks"] if t["target"] == "Shoulder" and t.get("path", "rotation") == "rotation"]
+    assert written[0]["interpolation"] == "slerp"
 
 
 def test_standard_input_and_the_commands_that_read(tmp_path):

@@ -113,7 +113,7 @@ TEST(JsonRead, RejectsBadInputNamingThePlace) {
       {oneTrack(R"("rotation": "matrix", "times": [0], "values": [[[1,0.5,0],[0,1,0],[0,0,1]]])"), "/tracks/0/values/0", "matrix is not orthonormal: max |MᵀM - I| is 0.5 (limit 0.01)"},
       {oneTrack(R"("rotation": "matrix", "times": [0], "values": [[1,0,0,0,1,0,0,0]])"), "/tracks/0/values/0", "matrix must be 3 or 4 nested rows or 9 or 16 numbers, got 8 numbers"},
       {oneTrack(R"("rotation": "axis-angle", "times": [0], "values": [[0,0,0,1]])"), "/tracks/0/values/0", "axis-angle has a zero axis with a non-zero angle"},
-      {oneTrack(R"("rotation": "quaternion", "interpolation": "cubic", "times": [0], "values": [[0,0,0,1]])"), "/tracks/0/interpolation", "unknown interpolation \"cubic\" (use step, linear, slerp, bezier, squad, nlerp or cubicspline)"},
+      {oneTrack(R"("rotation": "quaternion", "interpolation": "cubic", "times": [0], "values": [[0,0,0,1]])"), "/tracks/0/interpolation", "unknown interpolation \"cubic\" (use step, linear, slerp, bezier, squad, nlerp, cubicspline or euler-curves)"},
       {oneTrack(R"("path": "translation", "interpolation": "bezier", "times": [0], "values": [[0,0,0]])"), "/tracks/0/interpolation", "interpolation \"bezier\" is for rotations; a translation track takes step, linear or cubicspline"},
       {oneTrack(R"("path": "translation", "rotation": "euler", "times": [0], "values": [[0,0,0]])"), "/tracks/0/rotation", "rotation is only for rotation tracks, this is a translation track"},
       {oneTrack(R"("rotation": "quaternion", "intepolation": "step", "times": [0], "values": [[0,0,0,1]])"), "/tracks/0/intepolation", "unknown key \"intepolation\""},

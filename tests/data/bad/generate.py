@@ -68,7 +68,21 @@ emit("json/matrix_wrong_shape.json", keyframes(rotation="matrix", values=[IDENTI
 AXIS_ANGLE = keyframes(rotation="axis-angle", values=[[0, 0, 1, 0], [0, 0, 1, 0.5], [0, 0, 0, 0]])
 emit("json/zero_axis_nonzero_angle.json", keyframes(rotation="axis-angle", values=[[0, 0, 1, 0], [0, 0, 1, 0.5], [0, 0, 0, 0.5]]), AXIS_ANGLE, "/tracks/0/values/2: axis-angle has a zero axis with a non-zero angle")
 emit("json/axis_angle_short.json", keyframes(rotation="axis-angle", values=[[0, 0, 1, 0], [0, 0, 1], [0, 0, 1, 0]]), AXIS_ANGLE, "/tracks/0/values/1: axis-angle must have 4 numbers, got 3")
-emit("json/unknown_interpolation.json", keyframes(interpolation="cubic"), GOOD, "/tracks/0/interpolation: unknown interpolation \"cubic\" (use step, linear, slerp, bezier, squad, nlerp or cubicspline)")
+emit("json/unknown_interpolation.json", keyframes(interpolation="cubic"), GOOD, "/tracks/0/interpolation: unknown interpolation \"cubic\" (use step, linear, slerp, bezier, squad, nlerp, cubicspline or euler-curves)")
+
+
+def curves(segments="cubic", tangent=(0.1, 0, 0.1, 20)):
+    """An euler-curves track: three angle curves with keys of their own (as FBX keys them)."""
+    return json.dumps({"version": 1, "tracks": [{
+        "target": "Hips", "rotation": "fixed", "order": "ZXY", "unit": "deg", "interpolation": "euler-curves",
+        "curves": [{"times": [0, 0.5, 1], "values": [0, 45, 10], "segments": segments, "tangents": [list(tangent)] * 3},
+                   {"times": [0.25], "values": [5], "segments": "constant"},
+                   {"times": [0, 1], "values": [0, 90], "segments": ["linear", "linear"]}]}]})
+
+
+CURVES = curves()
+emit("json/curve_segment_unknown.json", curves(segments=["cubic", "bezier", "linear"]), CURVES, "/tracks/0/curves/0/segments/1: a segment is constant, constant-next, linear or cubic, got \"bezier\"")
+emit("json/curve_tangent_backwards.json", curves(tangent=(-0.1, 0, 0.1, 20)), CURVES, "/tracks/0/curves/0/tangents/0: a tangent's time offset must be >= 0 (in dt, out dt), got -0.1")
 emit("json/wrong_version.json", GOOD.replace('"version": 1', '"version": 7'), GOOD, "/version: unsupported version 7 (this reader understands version 1)")
 emit("json/deep_nesting.json", '{"version": 1, "tracks": ' + "[" * 200000 + "]" * 200000 + "}", GOOD, "line 1, column 89: JSON nested deeper than 64 levels")
 emit("json/duplicate_key.json", GOOD[:-1] + ', "tracks": []}', GOOD, "/tracks: the key \"tracks\" is given twice (line 1, column 16 and line 1, column 182): JSON keys must be unique")
