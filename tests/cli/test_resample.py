@@ -309,6 +309,34 @@ def test_a_fast_turn_late_in_a_clip_meets_the_tolerance(tmp_path):
     assert np.degrees(worst) <= 0.1 + 1e-4  # float32 storage of the keys
 
 
+def test_a_split_next_to_a_key_checks_the_key_it_will_hold(tmp_path):
+    """A cut made by the refinement one float32 step before an input key samples that key (its
+    snap), at 59.55 s from the benchmark's synthetic clip: the chord was checked from the curve
+    at the cut instead, 0.006° away, and the Bézier tolerance of 0.1° was refused as unmet
+    (0.101° at a point) where it can be met."""
+    times = np.float32([0.0] + [59.5 + k / 120 for k in range(1, 13)]).astype(np.float64)
+    quats = np.array([
+        [0.1445883959531784, 0.6508913040161133, -0.721997082233429, -0.18481065332889557],
+        [0.1445883959531784, 0.6508913040161133, -0.721997082233429, -0.18481065332889557],
+        [0.14958584308624268, 0.6593231558799744, -0.7127547860145569, -0.18680927157402039],
+        [0.15469808876514435, 0.6677374839782715, -0.7032768130302429, -0.18867139518260956],
+        [0.15992458164691925, 0.6761269569396973, -0.6935601830482483, -0.1903962939977646],
+        [0.16526466608047485, 0.6844841241836548, -0.6836018562316895, -0.19198328256607056],
+        [0.0, 0.0, 0.0, 1.0],
+        [1.0251258572679944e-05, 0.0024895414244383574, -0.002284477697685361, 0.9999942779541016],
+        [-0.00010384796769358218, 0.004874697886407375, -0.004668275360018015, 0.9999772310256958],
+        [-0.0003427813935559243, 0.007155728526413441, -0.007151056546717882, 0.9999487400054932],
+        [-0.0007070298306643963, 0.00933289248496294, -0.009732482023537159, 0.9999088048934937],
+        [-0.0011970711639150977, 0.01140645146369934, -0.012412209063768387, 0.9998571872711182],
+        [-0.0018133800476789474, 0.013376668095588684, -0.015189890749752522, 0.999793529510498]])
+    assert times[6] == np.float32(59.55)
+    asset, report, err = resample_json(tmp_path, [quaternion_track(times, quats)], "--fps", "50", "--method", "bezier", "--tolerance", "0.1")
+    assert report[0]["max_error_deg"] <= 0.1
+    at = np.linspace(59.45, times[-1], 40001)
+    worst = np.degrees(rotation_angles(sample_many(channel(asset), at), NaiveBezier(times, quats)(at)).max())
+    assert worst <= 0.1 + 1e-4, worst  # float32 storage of the keys
+
+
 def test_a_report_changes_nothing_written_and_an_unmet_tolerance_fails_with_or_without_one(tmp_path):
     # Without --report the reduction skips what only the report needs; the keys are the same.
     # Where the tolerance cannot be met (a turn in two axes within 15 µs, shorter than the
