@@ -279,6 +279,21 @@ def test_blender_exports_agree_with_assimp_at_keys(tmp_path, name):
     assert compared > 10
 
 
+@pytest.mark.parametrize("name", sorted(n for n in os.listdir(ASSIMP_MODELS) if n.lower().endswith(".fbx")) if os.path.isdir(ASSIMP_MODELS) else [])
+def test_every_debian_fbx_model_converts_or_is_refused_cleanly(tmp_path, name):
+    """Binary 7.4, ASCII 7.5 and 7.7, compressed and plain arrays, pivots, mirroring: every
+    file converts to a valid glTF; transparentTest.fbx, whose bytes were mangled into text
+    (its NULs turned to spaces), is exit 2 with nothing written."""
+    src = os.path.join(ASSIMP_MODELS, name)
+    out = tmp_path / "out.glb"
+    code, _, err = run("convert", src, "-o", out)
+    if name == "transparentTest.fbx":
+        assert code == 2 and "not a readable FBX file" in err and not out.exists(), err
+        return
+    assert code == 0, err
+    assert_no_new_errors(validate(out)[str(out)])
+
+
 @pytest.mark.parametrize("content", [b"", b"Kaydara FBX Binary  \x00\x1a\x00" + b"\xff" * 40, b"; FBX 7.4.0 project file\nObjects:  {\n\tModel: 1, \"Model::a\", \"Null\" {\n",
                                      b"garbage that is no FBX at all\n" * 20])
 def test_bad_files_are_refused_with_nothing_written(tmp_path, content):
