@@ -125,7 +125,12 @@ Quat evaluateEulerCurves(const EulerCurves& curves, double t) {
 Quat evaluateEulerCurves(const EulerCurves& curves, double t, size_t (&hints)[3]) {
   const Vec3 angles(evaluateCurve(curves.angles[0], t, &hints[0]), evaluateCurve(curves.angles[1], t, &hints[1]),
                     evaluateCurve(curves.angles[2], t, &hints[2]));
-  return quatNormalize(quatMultiply(quatMultiply(curves.pre, quatFromEuler(angles, curves.euler)), curves.post));
+  // Most joints have no pre- or post-rotation: the product with the identity is the same
+  // number, without its multiplications.
+  Quat q = quatFromEuler(angles, curves.euler);
+  if (!(curves.pre == identityQuat())) q = quatMultiply(curves.pre, q);
+  if (!(curves.post == identityQuat())) q = quatMultiply(q, curves.post);
+  return quatNormalize(q);
 }
 
 std::vector<double> eulerCurvesKeyTimes(const EulerCurves& curves) {
