@@ -233,10 +233,12 @@ bool turnsTooFar(CurveSampler& curve, double t0, double t1) {
   const std::pair<bool, bool> snaps_inside = keysSnapInside(curve, t0, t1);
   // Evenly spaced points merged with the input keys inside, and the middle of a segment between
   // keys that holds none: the curve is smooth between keys, and the second differences that
-  // estimate its acceleration then see every segment from inside. At kArcSamples − 1 points, the
-  // even ones are the arc's samples (the same times, by the same expression): most intervals
-  // of smooth motion, and half the curve's evaluations.
+  // estimate its acceleration then see every segment from inside. Where count + 1 is a
+  // multiple of kArcSamples, every (count + 1) / kArcSamples-th point is one of the arc's
+  // samples (the same time, by the same expression): at kArcSamples − 1 points, most intervals
+  // of smooth motion, half the curve's evaluations.
   const auto place = [&](int count) {
+    const int stride = (count + 1) % kArcSamples == 0 ? (count + 1) / kArcSamples : 0;
     auto key = first;
     double segment_start = t0;
     bool segment_has_point = false;
@@ -253,9 +255,10 @@ bool turnsTooFar(CurveSampler& curve, double t0, double t1) {
       segment_has_point = false;
     };
     for (int j = 1; j <= count; ++j) {
-      const double t = t0 + (t1 - t0) * j / (count + 1);
+      const bool sampled = stride != 0 && j % stride == 0;
+      const double t = sampled ? t0 + (t1 - t0) * (j / stride) / kArcSamples : t0 + (t1 - t0) * j / (count + 1);
       for (; key != last && *key < t; ++key) add_key(*key);
-      add(t, count + 1 == kArcSamples ? samples[j - 1] : curve.at(t));
+      add(t, sampled ? samples[j / stride - 1] : curve.at(t));
       bends.push_back(0);
       segment_has_point = true;
     }
@@ -268,7 +271,10 @@ bool turnsTooFar(CurveSampler& curve, double t0, double t1) {
   const auto spacing = [&](double known_acceleration) {
     return checkSpacing(t0, q0, times.data() + begin, values.data() + begin, bends.data(), times.size() - begin, t1, q1, known_acceleration);
   };
-  const int count = std::min(kMaxChecksPerInterval, std::max(kMinChecksPerInterval, static_cast<int>(std::ceil(arc / kMaxCheckSpacingRad))));
+  // Up to the next count that reuses the arc's samples: up to kArcSamples − 1 more points, and
+  // kArcSamples fewer evaluations.
+  const auto reusing = [](int count) { return std::min(kMaxChecksPerInterval, (count + kArcSamples) / kArcSamples * kArcSamples - 1); };
+  const int count = reusing(std::min(kMaxChecksPerInterval, std::max(kMinChecksPerInterval, static_cast<int>(std::ceil(arc / kMaxCheckSpacingRad)))));
   place(count);
   const CheckSpacing first_try = spacing(0);
   if (first_try.excess <= slack || count == kMaxChecksPerInterval) return first_try.excess;
@@ -278,7 +284,7 @@ bool turnsTooFar(CurveSampler& curve, double t0, double t1) {
   times.resize(begin);
   values.resize(begin);
   bends.clear();
-  place(static_cast<int>(std::min<double>(kMaxChecksPerInterval, denser)));
+  place(reusing(static_cast<int>(std::min<double>(kMaxChecksPerInterval, denser))));
   return spacing(first_try.acceleration).excess;
 }
 
