@@ -80,13 +80,8 @@ std::optional<CurveSegment> curveSegmentFromName(std::string_view name) {
 }
 
 double evaluateCurve(const AnimCurve& curve, double t) {
-  const std::vector<CurveKey>& keys = curve.keys;
-  if (keys.empty()) return curve.default_value;
-  if (!(t > keys.front().time)) return keys.front().value;
-  if (t >= keys.back().time) return keys.back().value;
-  const size_t k = keyBefore(keys, t);
-  if (t == keys[k].time) return keys[k].value;
-  return segmentValue(keys[k], keys[k + 1], t);
+  size_t hint = 0;
+  return evaluateCurve(curve, t, &hint);
 }
 
 double evaluateCurve(const AnimCurve& curve, double t, size_t* hint) {
@@ -118,8 +113,8 @@ double curveVariationBound(const AnimCurve& curve, double t0, double t1) {
 }
 
 Quat evaluateEulerCurves(const EulerCurves& curves, double t) {
-  const Vec3 angles(evaluateCurve(curves.angles[0], t), evaluateCurve(curves.angles[1], t), evaluateCurve(curves.angles[2], t));
-  return quatNormalize(quatMultiply(quatMultiply(curves.pre, quatFromEuler(angles, curves.euler)), curves.post));
+  size_t hints[3] = {0, 0, 0};
+  return evaluateEulerCurves(curves, t, hints);
 }
 
 Quat evaluateEulerCurves(const EulerCurves& curves, double t, size_t (&hints)[3]) {

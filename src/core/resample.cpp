@@ -646,9 +646,12 @@ class ToleranceRefinement {
   // the chord strays from the curve at a check point; if not, its points are kept. Check
   // points come first: on a slerp chain they bound the turn too.
   bool needsSplit(double t0, SegmentPosition p0, double t1, SegmentPosition p1, bool* wide) {
-    const Quat start = t0 == end_time_ ? end_value_ : keyValue(t0, p0);
+    // The chord runs between the keys as they will be played: sampleGrid's, which take an input
+    // key's value within its snap (on a fast turn, a cut one float32 step from a key is past the
+    // margin from it).
+    const Quat start = t0 == end_time_ ? end_value_ : sampleGrid(curve_, t0);
     end_time_ = t1;
-    end_value_ = keyValue(t1, p1);
+    end_value_ = sampleGrid(curve_, t1);
     const size_t begin = accepted_.times.size();
     double interval_excess;
     const double turn = checkPoints(curve_, t0, p0, start, t1, p1, end_value_, placement_.unchecked_arc_squared, placement_.slack,
@@ -667,14 +670,6 @@ class ToleranceRefinement {
     accepted_.times.resize(begin);
     accepted_.values.resize(begin);
     return true;
-  }
-
-  // What a key at t (position p) holds, as appendSample samples it: where an input key lies
-  // within its snap, that key's value. The chord is checked between the keys as they will be
-  // played: on a fast turn, a cut one float32 step from a key is past the margin from it.
-  Quat keyValue(double t, SegmentPosition p) {
-    const double sampled = snapToKey(curve_.track().times, firstKeyFrom(curve_, t - keySnapSeconds(t)), t);
-    return sampled == t ? curve_.atSegment(p.segment, p.u) : curve_.at(sampled);
   }
 
   CurveSampler& curve_;
