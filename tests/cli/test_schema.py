@@ -153,3 +153,38 @@ def test_curve_rules_the_schema_cannot_say_name_the_place(tmp_path, mutate, wher
     code, _, err = run("convert", path, "-o", out)
     assert code == 2 and where in err, err
     assert not out.exists()
+
+
+def drop(key):
+    return lambda t: t.pop(key)
+
+
+@pytest.mark.parametrize("mutate, message", [
+    (lambda t: t.update(rotation="quaternion", order="xyzw"), "/tracks/0/interpolation: euler-curves are angle curves: the track's rotation must be euler or fixed"),
+    (lambda t: t.update(times=[0]), "/tracks/0/times: times is not used by interpolation \"euler-curves\": each curve has its own keys"),
+    (drop("curves"), "/tracks/0: missing \"curves\" (three angle curves, in the order of the axes) for interpolation \"euler-curves\""),
+    (lambda t: t.update(curves=t["curves"][:2]), "/tracks/0/curves: curves must be an array of three angle curves, in the order of the axes, got 2 items"),
+    (lambda t: t["curves"].__setitem__(1, 5), "/tracks/0/curves/1: an angle curve must be an object with times, values and segments, got a number"),
+    (lambda t: t["curves"][1].update(speed=1), "/tracks/0/curves/1/speed: unknown key \"speed\" (an angle curve has times, values, segments and tangents)"),
+    (lambda t: t["curves"][1].pop("values"), "/tracks/0/curves/1: missing \"values\" in an angle curve"),
+    (lambda t: t["curves"][1].update(values=[5, 6]), "/tracks/0/curves/1/values: values (one angle per time) must have 1 numbers, got 2"),
+    (lambda t: t["curves"][0].update(segments=["cubic", "linear"]), "/tracks/0/curves/0/segments: segments must be a name or an array with one name per key (3)"),
+    (lambda t: t["curves"][0]["segments"].__setitem__(2, 7), "/tracks/0/curves/0/segments/2: a segment is constant, constant-next, linear or cubic, got a number"),
+    (lambda t: t["curves"][0].pop("tangents"), "/tracks/0/curves/0: missing \"tangents\" ([in dt, in angle, out dt, out angle] per key) for cubic segments"),
+    (lambda t: t["curves"][0]["tangents"].pop(), "/tracks/0/curves/0/tangents: tangents must be an array with one [in dt, in angle, out dt, out angle] per key (3)"),
+    (lambda t: t["curves"][0]["tangents"].__setitem__(1, [0, 1]), "/tracks/0/curves/0/tangents/1: tangent must have 4 numbers, got 2"),
+    (lambda t: t.update(pre_rotation=[0, 0, 0, 0]), "/tracks/0/pre_rotation: pre_rotation has zero length"),
+])
+def test_every_curve_error_says_where_and_why(tmp_path, mutate, message):
+    document = {"version": 1, "tracks": [copy.deepcopy(CURVES_TRACK)]}
+    mutate(document["tracks"][0])
+    path = write_json(tmp_path / "doc.json", document)
+    code, _, err = run("convert", path, "-o", tmp_path / "out.glb")
+    assert code == 2 and message in err, err
+
+
+def test_curves_on_another_interpolation_say_so(tmp_path):
+    track = {"target": "J", "rotation": "euler", "order": "XYZ", "times": [0], "values": [[0, 0, 0]], "curves": CURVES_TRACK["curves"]}
+    path = write_json(tmp_path / "doc.json", {"version": 1, "tracks": [track]})
+    code, _, err = run("convert", path, "-o", tmp_path / "out.glb")
+    assert code == 2 and "/tracks/0/curves: curves is only for interpolation \"euler-curves\"" in err, err

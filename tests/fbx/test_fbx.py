@@ -189,6 +189,7 @@ def test_cubic_euler_curves_stay_curves_in_json(tmp_path, unit):
     for source, target in ((out, glb_json), (src, glb_fbx)):
         code, _, err = run("convert", source, "-o", target)
         assert code == 0, err
+        assert_no_new_errors(validate(target)[str(target)])
     a, b = sampled(glb_json, times), sampled(glb_fbx, times)
     for name in ("Shoulder", "Elbow"):
         assert np.degrees(rotation_angles(a[name], b[name])).max() <= 1e-9
