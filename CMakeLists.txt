@@ -77,6 +77,7 @@ add_library(rotkey_core STATIC
   src/core/euler.cpp
   src/core/anim_curve.cpp
   src/core/representation.cpp
+  src/core/bezier_segment.cpp
   src/core/interpolate.cpp
   src/core/slerp_chain.cpp
   src/core/slerp_weight.cpp

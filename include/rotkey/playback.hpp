@@ -9,6 +9,7 @@
 #include <limits>
 #include <vector>
 
+#include "rotkey/bezier_segment.hpp"
 #include "rotkey/interpolate.hpp"
 #include "rotkey/track.hpp"
 
@@ -42,6 +43,13 @@ class CurveCursor {
   size_t segment_ = 0;  // of the last sample
   size_t located_ = 0;  // of the last locate()
   std::array<CachedControls, 8> bezier_controls_;  // key k in slot k % 8
+  // The Bézier segments last sampled, segment k in slot k % 2: an interval's check points
+  // take several points of each segment, and its ends alternate between two.
+  struct CachedSegment {
+    size_t segment = static_cast<size_t>(-1);
+    BezierSegment curve;
+  };
+  std::array<CachedSegment, 2> bezier_segments_;
   // bezierTurnBoundsFromKeys of the segment last asked for that had none and a few after it,
   // from segment bezier_bounds_begin_ on: resampling at the keys asks for few, or none.
   std::vector<double> bezier_turn_bounds_;
@@ -114,6 +122,8 @@ class RotationCurve {
   // cursor for the last few keys asked for (sampling moves forward): a curve sampled at its own
   // keys, or whose turn its keys bound, needs none, and no array of them is ever held.
   const KeyControls& bezierControlsOf(size_t k, CurveCursor& cursor) const;
+  // Bézier segment k (from key k to key k + 1), set up when first sampled.
+  const BezierSegment& bezierSegmentOf(size_t k, CurveCursor& cursor) const;
   double generalTurnBound(size_t k, CurveCursor& cursor) const;  // segmentTurnBound where it is not inline
   Quat insideSegment(size_t k, double u, CurveCursor& cursor) const;  // atSegment where it is not inline
 

@@ -79,6 +79,15 @@ const KeyControls& RotationCurve::bezierControlsOf(size_t k, CurveCursor& cursor
   return slot.controls;
 }
 
+const BezierSegment& RotationCurve::bezierSegmentOf(size_t k, CurveCursor& cursor) const {
+  CurveCursor::CachedSegment& slot = cursor.bezier_segments_[k % cursor.bezier_segments_.size()];
+  if (slot.segment != k) {
+    slot.curve = BezierSegment(keys_[k], bezierControlsOf(k, cursor).a, bezierControlsOf(k + 1, cursor).b, keys_[k + 1]);
+    slot.segment = k;
+  }
+  return slot.curve;
+}
+
 double RotationCurve::generalTurnBound(size_t k, CurveCursor& cursor) const {
   if (k + 1 >= keys_.size()) return 0;
   switch (interpolation_) {
@@ -140,7 +149,7 @@ Quat RotationCurve::insideSegment(size_t k, double u, CurveCursor& cursor) const
       return interpolateInRepresentation(track_.format, p + n * k, p + n * (k + 1), u);
     }
     case Interpolation::kBezier:
-      return bezierPoint(keys_[k], bezierControlsOf(k, cursor).a, bezierControlsOf(k + 1, cursor).b, keys_[k + 1], u);
+      return bezierSegmentOf(k, cursor).at(u);
     case Interpolation::kSquad:
       return squadPoint(keys_[k], squad_controls_[k], squad_controls_[k + 1], keys_[k + 1], u);
     case Interpolation::kCubicSpline: {

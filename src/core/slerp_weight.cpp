@@ -34,4 +34,26 @@ SlerpWeights slerpWeights(double cos_angle, double u) {
   return {v * sum_v, u * sum_u};
 }
 
+int SlerpWeightsAt::termsFor(double one_minus_cos) {
+  const double ratio = 0.5 * one_minus_cos;  // the bound of each term over the one before
+  double left_out = 2 * ratio;               // 2·ratio^(terms + 1) with terms = 0
+  for (int terms = 1; terms <= kMaxTerms; ++terms) {
+    left_out *= ratio;
+    if (left_out <= 1e-17) return terms;
+  }
+  return kMaxTerms + 1;
+}
+
+SlerpWeightsAt::SlerpWeightsAt(double u, int terms) : u_(u), v_(1 - u), terms_(terms) {
+  const double u2 = u * u, v2 = v_ * v_;
+  double term_u = 1, term_v = 1;
+  for (int i = 1; i <= terms; ++i) {
+    const double square = static_cast<double>(i) * i;
+    term_u *= (u2 - square) * kReciprocals.value[i];
+    term_v *= (v2 - square) * kReciprocals.value[i];
+    coefficient_u_[i - 1] = term_u;
+    coefficient_v_[i - 1] = term_v;
+  }
+}
+
 }  // namespace rotkey

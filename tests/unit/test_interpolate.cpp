@@ -5,6 +5,7 @@
 #include <random>
 
 #include "rotation_matchers.hpp"
+#include "rotkey/bezier_segment.hpp"
 #include "rotkey/playback.hpp"
 #include "rotkey/refine.hpp"
 #include "rotkey/rotation.hpp"
@@ -191,6 +192,31 @@ TEST(Bezier, UniformKeysMatchTheLectureConstruction) {
       const Quat p01 = naiveSlerp(keys[i], a, u), p12 = naiveSlerp(a, b1, u), p23 = naiveSlerp(b1, keys[i + 1], u);
       const Quat expected = naiveSlerp(naiveSlerp(p01, p12, u), naiveSlerp(p12, p23, u), u);
       EXPECT_TRUE(sameRotation(bezierPoint(keys[i], c.a[i], c.b[i + 1], keys[i + 1], u), expected, 1e-9));
+    }
+  }
+}
+
+// The segment's shared series against de Casteljau with the lecture's slerp, on control legs
+// from a hundredth of a degree to past the 120° where it hands over to bezierPoint.
+TEST(Bezier, ASegmentPlaysNaiveDeCasteljau) {
+  std::mt19937 engine(55);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const double step : {2e-4, 0.01, 0.1, 0.5, 1.2, 2.5}) {
+    for (int trial = 0; trial < 40; ++trial) {
+      const std::vector<Quat> p = walk(4, 100 + trial, step);
+      std::vector<Quat> controls = p;
+      makeSignsContinuous(controls);
+      const BezierSegment segment(controls[0], controls[1], controls[2], controls[3]);
+      for (int j = 0; j < 20; ++j) {
+        const double u = j == 0 ? 0.0 : j == 1 ? 1.0 : unit(engine);
+        const Quat p01 = naiveSlerp(controls[0], controls[1], u), p12 = naiveSlerp(controls[1], controls[2], u);
+        const Quat p23 = naiveSlerp(controls[2], controls[3], u);
+        const Quat expected = quatNormalize(naiveSlerp(naiveSlerp(p01, p12, u), naiveSlerp(p12, p23, u), u));
+        const Quat got = segment.at(u);
+        EXPECT_NEAR(quatLength(got), 1.0, 1e-15);
+        EXPECT_LT(quatLength(got - matchSign(got, expected)), 2e-15) << "step " << step << " u " << u;
+        EXPECT_LT(quatLength(got - bezierPoint(controls[0], controls[1], controls[2], controls[3], u)), 1e-15);
+      }
     }
   }
 }
@@ -403,7 +429,7 @@ TEST(Bezier, ACurveComputesControlsAsItNeedsThemInAnyOrder) {
   for (int j = 0; j < 500; ++j) order.push_back(when(engine));
   for (double t : order) {
     const SegmentPosition p = locate(times, t);
-    const Quat expected = p.u == 0 ? keys[p.segment] : bezierPoint(keys[p.segment], c.a[p.segment], c.b[p.segment + 1], keys[p.segment + 1], p.u);
+    const Quat expected = p.u == 0 ? keys[p.segment] : BezierSegment(keys[p.segment], c.a[p.segment], c.b[p.segment + 1], keys[p.segment + 1]).at(p.u);
     const Quat q = curve.at(t);
     EXPECT_EQ(q.w, expected.w) << t;
     EXPECT_EQ(q.x, expected.x) << t;

@@ -49,5 +49,36 @@ TEST(SlerpWeight, SlerpAgreesOnBothSidesOfWhereTheSeriesStops) {
   }
 }
 
+// SlerpWeightsAt's fixed number of terms leaves out less than 1e-17 of each weight: the
+// series' tail past termsFor, summed in long double from its own recurrence, and the weights
+// themselves against the ratio of sines.
+TEST(SlerpWeightsAt, ItsTermsLeaveOutLessThanTheLastPlace) {
+  for (double phi : {0.0, 1e-6, 1e-3, 0.01, 0.05, 0.2, 0.5, 1.0, std::acos(kSlerpWeightMinCos)}) {
+    const double d = std::cos(phi) - 1;
+    const int terms = SlerpWeightsAt::termsFor(-d);
+    ASSERT_LE(terms, SlerpWeightsAt::kMaxTerms) << phi;
+    for (double u = 0; u <= 1; u += 1.0 / 32) {
+      for (const double x : {u, 1 - u}) {
+        long double term = 1, tail = 0;
+        for (int i = 1; i <= 80; ++i) {
+          term *= (static_cast<long double>(x) * x - static_cast<long double>(i) * i) / (static_cast<long double>(i) * (2 * i + 1)) * d;
+          if (i > terms) tail += std::fabs(term);
+        }
+        EXPECT_LE(static_cast<double>(x * tail), 1e-17) << "phi " << phi << " u " << u;
+      }
+      const SlerpWeights w = SlerpWeightsAt(u, terms)(d);
+      const double expected_a = phi == 0 ? 1 - u : std::sin((1 - u) * phi) / std::sin(phi);
+      const double expected_b = phi == 0 ? u : std::sin(u * phi) / std::sin(phi);
+      EXPECT_NEAR(w.a, expected_a, 2e-15) << "phi " << phi << " u " << u;
+      EXPECT_NEAR(w.b, expected_b, 2e-15) << "phi " << phi << " u " << u;
+      // A table with more terms gives the same weights from its first ones.
+      const SlerpWeights shared = SlerpWeightsAt(u, SlerpWeightsAt::kMaxTerms)(d, terms);
+      EXPECT_EQ(shared.a, w.a);
+      EXPECT_EQ(shared.b, w.b);
+    }
+  }
+  EXPECT_GT(SlerpWeightsAt::termsFor(0.6), SlerpWeightsAt::kMaxTerms);
+}
+
 }  // namespace
 }  // namespace rotkey
