@@ -135,9 +135,24 @@ KeyControls bezierKeyControls(const std::vector<double>& times, const std::vecto
   const double h_before = times[i] - times[i - 1];
   const double h_after = times[i + 1] - times[i];
   const Quat doubled = slerp(keys[i - 1], keys[i], 1 + h_after / h_before);
-  const Quat bisected = slerp(doubled, keys[i + 1], 0.5);
-  const Quat a = slerp(keys[i], bisected, 1.0 / 3.0);
-  return {a, slerp(keys[i], a, -h_before / h_after)};
+  // Bisect: slerp at a half is the normalised sum of the ends (the second on the first's side).
+  const Quat bisected = quatNormalize(doubled + matchSign(doubled, keys[i + 1]));
+  // a at a third of the way from q_i to A, b at −h₋/h₊ of the way from q_i to a: the same great
+  // circle, so b is at −h₋/(3h₊) of the way to A. A third is every key's u: its series'
+  // coefficients are computed once.
+  static const SlerpWeightsAt kThird(1.0 / 3.0, SlerpWeightsAt::kMaxTerms);
+  const Quat& q = keys[i];
+  const Quat target = matchSign(q, bisected);
+  const double cos_angle = quatDot(q, target);
+  const int terms = SlerpWeightsAt::termsFor(1 - cos_angle);
+  Quat a;
+  if (terms <= SlerpWeightsAt::kMaxTerms) {
+    const SlerpWeights w = kThird(cos_angle - 1, terms);
+    a = q * w.a + target * w.b;
+  } else {
+    a = slerp(q, target, 1.0 / 3.0);
+  }
+  return {a, slerp(q, target, -h_before / (3 * h_after))};
 }
 
 std::vector<double> bezierTurnBoundsFromKeys(const std::vector<double>& times, const std::vector<Quat>& keys) {

@@ -196,6 +196,23 @@ TEST(Bezier, UniformKeysMatchTheLectureConstruction) {
   }
 }
 
+TEST(Bezier, NonUniformControlsMatchTheLectureConstruction) {
+  const std::vector<Quat> keys = walk(30, 53);
+  std::vector<double> times = {0.0};
+  std::mt19937 engine(54);
+  std::uniform_real_distribution<double> step(0.01, 0.1);
+  for (size_t k = 1; k < keys.size(); ++k) times.push_back(times.back() + step(engine));
+  const BezierControls c = bezierControls(times, keys);
+  for (size_t i = 1; i + 1 < keys.size(); ++i) {
+    const double h_before = times[i] - times[i - 1], h_after = times[i + 1] - times[i];
+    const Quat doubled = naiveSlerp(keys[i - 1], keys[i], 1 + h_after / h_before);
+    const Quat a = naiveSlerp(keys[i], naiveSlerp(doubled, keys[i + 1], 0.5), 1.0 / 3.0);
+    const Quat b = naiveSlerp(keys[i], a, -h_before / h_after);
+    EXPECT_TRUE(sameRotation(c.a[i], a, 1e-12)) << i;
+    EXPECT_TRUE(sameRotation(c.b[i], b, 1e-12)) << i;
+  }
+}
+
 // The segment's shared series against de Casteljau with the lecture's slerp, on control legs
 // from a hundredth of a degree to past the 120° where it hands over to bezierPoint.
 TEST(Bezier, ASegmentPlaysNaiveDeCasteljau) {
