@@ -125,7 +125,8 @@ double sampledArcLength(CurveSampler& curve, double t0, const Quat& q0, double t
   const Quat* previous = &q0;
   for (int j = 1; j <= kArcSamples; ++j) {
     samples[j - 1] = curve.at(t0 + (t1 - t0) * j / kArcSamples);
-    arc += angularDistance(*previous, samples[j - 1]);
+    // angularDistance by the chord: a polynomial and a root instead of an arctangent.
+    arc += std::sqrt(squaredAngleFromChordSquared(chordSquared(*previous, samples[j - 1])));
     previous = &samples[j - 1];
   }
   return arc;
