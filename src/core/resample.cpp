@@ -29,11 +29,12 @@ constexpr double kGimbalNoteRad = kPi / 180.0;  // 1 degree
 constexpr int kArcSamples = 8;
 // Check points inside every output interval: at least this many, evenly spaced...
 constexpr int kMinChecksPerInterval = 7;
-// ...and enough that the curve turns at most this much between neighbouring ones (0.29°),
-// plus every input key inside the interval (where slerp and step curves have their corners),
-// and more where the curve's acceleration says the error between them could exceed theirs by
-// more than the slack (curveCheckPoints).
-constexpr double kMaxCheckSpacingRad = 0.005;
+// ...and enough that the curve turns at most this much between neighbouring ones (1.15°: two
+// great-circle motions that far part by a factor 1 + 3e-5 at most between them), plus every
+// input key inside the interval (where slerp and step curves have their corners), and more
+// where the curve's acceleration says the error between them could exceed theirs by more than
+// the slack (curveCheckPoints): the allowance, not the turn, is what sets the spacing.
+constexpr double kMaxCheckSpacingRad = 0.02;
 constexpr int kMaxChecksPerInterval = 512;
 // Refinement and reduction aim this far inside the tolerance at the check points...
 constexpr double kToleranceMargin = 0.97;
