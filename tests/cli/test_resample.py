@@ -489,13 +489,14 @@ def test_squad_over_wide_turns_is_shoemakes_and_never_jumps(tmp_path):
     assert max(steps) < np.radians(0.5)
 
 
-@pytest.mark.parametrize("method", ["bezier", "squad", "euler lerp"])
-@pytest.mark.parametrize("tolerance", [None, 0.1])
-def test_a_smooth_curve_never_strays_further_than_reported_between_check_points(tmp_path, method, tolerance):
+@pytest.mark.parametrize("method,tolerance,fps", [(m, t, "30") for m in ["bezier", "squad", "euler lerp"] for t in [None, 0.1]] + [("bezier", 0.1, None)])
+def test_a_smooth_curve_never_strays_further_than_reported_between_check_points(tmp_path, method, tolerance, fps):
     """CMU 01_01's toes and forearms jitter at 120 fps: between two check points 2 ms apart
     Bézier and squad left the chord by 5% more than at them, 0.1017° played where the report
     said 0.0970° and the tolerance was 0.1°. The report is a bound and the tolerance holds. Euler
-    lerp turns a corner at every key (its first key is the rest pose, 150° from the second)."""
+    lerp turns a corner at every key (its first key is the rest pose, 150° from the second).
+    Reduced in place, every interval is one input segment: with three points in each (not
+    seven), LeftToeBase played 0.1034° where the report said 0.0990°."""
     source = tmp_path / "walk.json"
     rotation = ["--rotation", "quaternion"] if method != "euler lerp" else []
     code, _, err = run("convert", os.path.join(SOURCE_DIR, "tests", "data", "bvh", "assimp", "01_01.bvh"), "-o", source, *rotation)
@@ -505,7 +506,7 @@ def test_a_smooth_curve_never_strays_further_than_reported_between_check_points(
         for track in clip["tracks"]:
             track["interpolation"] = "linear" if "rotation" in track else track["interpolation"]
         write_json(source, clip)
-    options = ["--fps", "30"] + (["--method", method] if method != "euler lerp" else []) + (["--tolerance", str(tolerance)] if tolerance else [])
+    options = (["--fps", fps] if fps else []) + (["--method", method] if method != "euler lerp" else []) + (["--tolerance", str(tolerance)] if tolerance else [])
     out, report_path = tmp_path / "out.glb", tmp_path / "report.json"
     code, _, err = run("resample", source, "-o", out, "--report", report_path, *options)
     assert code == 0, err
