@@ -11,6 +11,10 @@
 
 namespace rotkey {
 
+// The velocities of slerp from a to b (b on a's side) over `span` seconds at its start and at
+// its end, in R⁴ per second: tangent to the unit sphere at a and at b.
+std::pair<Quat, Quat> slerpEndVelocities(const Quat& a, const Quat& b, double span);
+
 // Spherical linear interpolation on the short path, a·(a⁻¹b)^u with b's sign matched to a.
 // Any u (u < 0 or u > 1 extrapolates along the same great circle). Accurate at 0° (no 0/0)
 // and at 180° (the angle comes from atan2, not acos). Keys up to 120° apart, with u in

@@ -28,6 +28,12 @@ SegmentPosition locate(const std::vector<double>& times, double t, size_t* hint)
 
 class RotationCurve;
 
+// A curve's one-sided derivatives at a key, in R⁴ per second: from the left (in) and from the
+// right (out); zero before the first key and after the last, where the curve holds.
+struct KeyDerivatives {
+  Quat in, out;
+};
+
 // What sampling a curve remembers from one sample to the next (ozz-animation's
 // SamplingJob::Context): the segment of the last sample, the Bézier controls of the last keys
 // and the turn bounds of the segments ahead. With it, samples in time order cost O(1) each
@@ -110,6 +116,11 @@ class RotationCurve {
   // neighbours are narrow too and its interval is at most twice theirs. False when that does
   // not show it (segmentTurnBound may), and for other curves.
   bool narrowSegmentsTurnLess(size_t first, size_t end, double angle, CurveCursor& cursor) const;
+  // The derivatives of the curve at key k, for the sign of keys()[k], into *out, where they have
+  // a closed form: slerp (the arcs' velocities) and Bézier (three times the velocity along the
+  // first leg of the segment after the key and the last leg of the one before, as de
+  // Casteljau's ends are). False for other curves.
+  bool derivativesAtKey(size_t k, CurveCursor& cursor, KeyDerivatives* out) const;
   // locate(track().times, t), quick when t moves forward from one call to the next.
   SegmentPosition locate(double t, CurveCursor& cursor) const { return rotkey::locate(track_.times, t, &cursor.located_); }
   // How many keys had to be negated to make signs continuous.
@@ -141,6 +152,7 @@ class CurveSampler {
   Quat at(double t) { return curve_.at(t, cursor_); }
   Quat atSegment(size_t segment, double u) { return curve_.atSegment(segment, u, cursor_); }
   double segmentTurnBound(size_t k) { return curve_.segmentTurnBound(k, cursor_); }
+  bool derivativesAtKey(size_t k, KeyDerivatives* out) { return curve_.derivativesAtKey(k, cursor_, out); }
   bool narrowSegmentsTurnLess(size_t first, size_t end, double angle) { return curve_.narrowSegmentsTurnLess(first, end, angle, cursor_); }
   SegmentPosition locate(double t) { return curve_.locate(t, cursor_); }
   const RotationCurve& curve() const { return curve_; }

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "rotkey/chord.hpp"
+#include "rotkey/key_snap.hpp"
 #include "rotkey/resample.hpp"
 
 namespace rotkey {
@@ -145,19 +146,23 @@ class SegmentScanner {
   Point previous_{};
 };
 
-// The tangents of slerp from a to b over `span` seconds at its two ends (R⁴ per second).
-std::pair<Quat, Quat> slerpTangents(const Quat& a, const Quat& b, double span) {
-  const double cosine = std::clamp(quatDot(a, b), -1.0, 1.0);
-  const double angle = std::acos(cosine), sine = std::sqrt(1 - cosine * cosine);
-  const double scale = sine > 1e-12 ? angle / sine / span : 1 / span;
-  return {(b - a * cosine) * scale, (b * cosine - a) * scale};
-}
-
 // The curve's derivative at t from one side, q = c(t): (3 c(t) − 4 c(t ± δ) + c(t ± 2δ)) / (∓2δ),
 // exact for quadratics (δ < 0: from the left).
 Quat curveDerivative(CurveSampler& curve, double t, const Quat& q, double delta) {
   const Quat c1 = matchSign(q, curve.at(t + delta)), c2 = matchSign(q, curve.at(t + 2 * delta));
   return tangentPart(q, (c1 * 4.0 - c2 - q * 3.0) * (1 / (2 * delta)));
+}
+
+// The curve's one-sided derivatives at t, for q = c(t) of either sign, where t is (within its
+// snap, as sampleGrid takes it) an input key of a curve that has them in closed form.
+bool exactDerivativesAt(CurveSampler& curve, double t, const Quat& q, KeyDerivatives* out) {
+  const std::vector<double>& times = curve.track().times;
+  if (times.empty()) return false;
+  const double key = snapToKey(times, t);  // t itself unless an input key is within its snap
+  const SegmentPosition p = curve.locate(key);
+  if (p.u != 0 || times[p.segment] != key || !curve.derivativesAtKey(p.segment, out)) return false;
+  if (quatDot(q, curve.keys()[p.segment]) < 0) out->in = -out->in, out->out = -out->out;
+  return true;
 }
 
 // Each key's one-sided derivatives of the curve: the in-tangent from the left, the out-tangent
@@ -221,7 +226,7 @@ class Splitter {
           .worst;
     };
     if (worst(a.out, b.in) <= limit_) return true;
-    const auto [m0, m1] = slerpTangents(a.value, b.value, b.t - a.t);
+    const auto [m0, m1] = slerpEndVelocities(a.value, b.value, b.t - a.t);
     return worst(m0, m1) <= limit_;
   }
 
@@ -298,7 +303,7 @@ class Fitter {
   };
 
   std::pair<Quat, Quat> tangentsOf(size_t i, size_t j, bool slerp) const {
-    if (slerp) return slerpTangents(keys_.values[i], keys_.values[j], keys_.times[j] - keys_.times[i]);
+    if (slerp) return slerpEndVelocities(keys_.values[i], keys_.values[j], keys_.times[j] - keys_.times[i]);
     return {tangents_.out[i], tangents_.in[j]};
   }
   HermiteSegment segment(size_t i, size_t j, bool slerp) const {
@@ -373,8 +378,17 @@ HermiteFit fitHermite(CurveSampler& curve, const KeySequence& keys, const CheckP
   tangents.out.assign(n, Quat(0, 0, 0, 0));
   for (size_t k = 0; k < n; ++k) {
     const double t = keys.times[k];
-    if (k > 0) tangents.in[k] = curveDerivative(curve, t, keys.values[k], -1e-3 * (t - keys.times[k - 1]));
-    if (k + 1 < n) tangents.out[k] = curveDerivative(curve, t, keys.values[k], 1e-3 * (keys.times[k + 1] - t));
+    const Quat& q = keys.values[k];
+    // At an input key slerp and Bézier curves have their one-sided derivatives in closed form
+    // (mostly every key: grids fall on keys, and reduction in place keeps only them).
+    KeyDerivatives exact;
+    if (exactDerivativesAt(curve, t, q, &exact)) {
+      if (k > 0) tangents.in[k] = exact.in;
+      if (k + 1 < n) tangents.out[k] = exact.out;
+      continue;
+    }
+    if (k > 0) tangents.in[k] = curveDerivative(curve, t, q, -1e-3 * (t - keys.times[k - 1]));
+    if (k + 1 < n) tangents.out[k] = curveDerivative(curve, t, q, 1e-3 * (keys.times[k + 1] - t));
   }
   const double limit = options.tolerance_rad > 0 ? std::sqrt(chordSquaredFromAngle(options.tolerance_rad)) : std::numeric_limits<double>::infinity();
   // Without a tolerance every key is kept and nothing is split.

@@ -24,6 +24,13 @@ Quat slerp(const Quat& a, const Quat& b, double u) {
   return quatNormalize(quatMultiply(a, quatPow(relative, u)));
 }
 
+std::pair<Quat, Quat> slerpEndVelocities(const Quat& a, const Quat& b, double span) {
+  const double cosine = std::clamp(quatDot(a, b), -1.0, 1.0);
+  const double angle = std::acos(cosine), sine = std::sqrt(1 - cosine * cosine);
+  const double scale = sine > 1e-12 ? angle / sine / span : 1 / span;
+  return {(b - a * cosine) * scale, (b * cosine - a) * scale};
+}
+
 Quat slerpAsGiven(const Quat& a, const Quat& b, double u) {
   if (quatDot(a, b) >= 0) return slerp(a, b, u);  // the short path is the given one
   // Past a quarter turn on the 4-sphere: a⁻¹b has w < 0, and its power by u follows the arc

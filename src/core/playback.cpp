@@ -131,6 +131,22 @@ bool RotationCurve::narrowSegmentsTurnLess(size_t first, size_t end, double angl
   return true;
 }
 
+bool RotationCurve::derivativesAtKey(size_t k, CurveCursor& cursor, KeyDerivatives* out) const {
+  const bool slerp = interpolation_ == Interpolation::kSlerp || (interpolation_ == Interpolation::kLinear && track_.parameters.empty());
+  if ((!slerp && interpolation_ != Interpolation::kBezier) || k >= keys_.size()) return false;
+  const std::vector<double>& times = track_.times;
+  out->in = out->out = Quat(0, 0, 0, 0);
+  if (k > 0) {
+    const double h = times[k] - times[k - 1];
+    out->in = slerp ? slerpEndVelocities(keys_[k - 1], keys_[k], h).second : slerpEndVelocities(bezierControlsOf(k, cursor).b, keys_[k], h / 3).second;
+  }
+  if (k + 1 < keys_.size()) {
+    const double h = times[k + 1] - times[k];
+    out->out = slerp ? slerpEndVelocities(keys_[k], keys_[k + 1], h).first : slerpEndVelocities(keys_[k], bezierControlsOf(k, cursor).a, h / 3).first;
+  }
+  return true;
+}
+
 Quat RotationCurve::at(double t, CurveCursor& cursor) const {
   const SegmentPosition p = rotkey::locate(track_.times, t, &cursor.segment_);
   return atSegment(p.segment, p.u, cursor);

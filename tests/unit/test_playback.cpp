@@ -93,6 +93,53 @@ TEST(Playback, VectorTracksInterpolateLinearlyAndClamp) {
   EXPECT_DOUBLE_EQ(out[2], 6.0);
 }
 
+// derivativesAtKey against one-sided difference quotients of the curve itself (fourth order,
+// from points 1e-4 of the interval apart), for slerp and Bézier keys with uneven times and
+// sign flips in the input: the key's own sign, zero where the curve holds.
+TEST(Playback, KeyDerivativesAreTheCurvesOneSidedDerivatives) {
+  const std::vector<double> times = {0.0, 0.1, 0.5, 0.55, 1.3, 1.4, 2.0};
+  std::vector<Quat> keys;
+  for (size_t k = 0; k < times.size(); ++k) {
+    const Quat q = aboutAxis(Vec3(0.3 + 0.1 * k, 1.0, -0.2 * k), 0.3 * k + 0.05 * k * k);
+    keys.push_back(k % 3 == 1 ? -q : q);
+  }
+  for (const Interpolation interpolation : {Interpolation::kSlerp, Interpolation::kBezier}) {
+    Track track;
+    track.times = times;
+    track.rotations = keys;
+    track.interpolation = interpolation;
+    const RotationCurve curve(track);
+    CurveCursor cursor;
+    const auto derivative = [&](double t, double delta) {
+      // (−25 c(t) + 48 c(t+δ) − 36 c(t+2δ) + 16 c(t+3δ) − 3 c(t+4δ)) / 12δ, on one side of t.
+      const Quat c0 = curve.at(t);
+      Quat sum = c0 * -25.0;
+      const double weights[] = {48, -36, 16, -3};
+      for (int j = 1; j <= 4; ++j) sum += matchSign(c0, curve.at(t + j * delta)) * weights[j - 1];
+      return sum * (1 / (12 * delta));
+    };
+    for (size_t k = 0; k < times.size(); ++k) {
+      KeyDerivatives d;
+      ASSERT_TRUE(curve.derivativesAtKey(k, cursor, &d));
+      const Quat& q = curve.keys()[k];
+      EXPECT_NEAR(quatDot(q, d.in), 0, 1e-12);
+      EXPECT_NEAR(quatDot(q, d.out), 0, 1e-12);
+      const double before = k > 0 ? times[k] - times[k - 1] : 1, after = k + 1 < times.size() ? times[k + 1] - times[k] : 1;
+      const Quat in = k > 0 ? derivative(times[k], -1e-4 * before) : Quat(0, 0, 0, 0);
+      const Quat out = k + 1 < times.size() ? derivative(times[k], 1e-4 * after) : Quat(0, 0, 0, 0);
+      EXPECT_LT(quatLength(d.in - in), 1e-6 * (1 + quatLength(in))) << k;
+      EXPECT_LT(quatLength(d.out - out), 1e-6 * (1 + quatLength(out))) << k;
+    }
+  }
+  Track squad;
+  squad.times = times;
+  squad.rotations = keys;
+  squad.interpolation = Interpolation::kSquad;
+  KeyDerivatives d;
+  CurveCursor cursor;
+  EXPECT_FALSE(RotationCurve(squad).derivativesAtKey(1, cursor, &d));
+}
+
 TEST(Refine, EulerLinearKeysBecomeSlerpKeysWithinTolerance) {
   // 0° -> 270° about X in one segment, per angle: slerp alone would go 90° the other way.
   const Track track = eulerTrack({0, 1, 2}, {{0, 0, 0}, {0, 270, 0}, {40, 300, 10}}, Interpolation::kLinear);
