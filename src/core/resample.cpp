@@ -379,6 +379,23 @@ Quat sampleGrid(CurveSampler& curve, double t) {
   return curve.at(snapToKey(curve.track().times, firstKeyFrom(curve, t - keySnapSeconds(t)), t));
 }
 
+// sampleGrid(curve, t) from t's position (locate()), without a search: the first key at or after
+// t − keySnapSeconds(t) is at most one after t's segment, and before it only where keys are
+// within a snap of each other.
+Quat sampleGridAt(CurveSampler& curve, double t, SegmentPosition at_t) {
+  const std::vector<double>& keys = curve.track().times;
+  if (keys.empty()) return curve.at(t);
+  const double from = t - keySnapSeconds(t);
+  size_t first = at_t.segment;
+  if (keys[first] < from) {
+    ++first;
+  } else {
+    while (first > 0 && keys[first - 1] >= from) --first;
+  }
+  const double sampled = snapToKey(keys, first, t);
+  return sampled == t ? curve.atSegment(at_t.segment, at_t.u) : curve.atSegment(first, 0.0);
+}
+
 // Where appendSplit cuts (t0, t1): the middle, or for a chain of arcs the input key (a corner)
 // nearest the middle. A corner is where such a curve needs a key, and its time is one the
 // input could store: a midpoint rounded to float32 next to a fast turn misses the corner by
@@ -651,9 +668,9 @@ class ToleranceRefinement {
     // The chord runs between the keys as they will be played: sampleGrid's, which take an input
     // key's value within its snap (on a fast turn, a cut one float32 step from a key is past the
     // margin from it).
-    const Quat start = t0 == end_time_ ? end_value_ : sampleGrid(curve_, t0);
+    const Quat start = t0 == end_time_ ? end_value_ : sampleGridAt(curve_, t0, p0);
     end_time_ = t1;
-    end_value_ = sampleGrid(curve_, t1);
+    end_value_ = sampleGridAt(curve_, t1, p1);
     const size_t begin = accepted_.times.size();
     double interval_excess;
     const double turn = checkPoints(curve_, t0, p0, start, t1, p1, end_value_, placement_.unchecked_arc_squared, placement_.slack,
