@@ -28,12 +28,15 @@ SegmentPosition locate(const std::vector<double>& times, double t, size_t* hint)
   const size_t n = times.size();
   size_t k = *hint;
   if (n >= 2 && k + 1 < n && t > times.front() && t < times.back()) {
-    // The segment before, which callers alternating between the ends of an interval ask for.
-    if (t < times[k] && k > 0 && t >= times[k - 1]) {
-      *hint = k - 1;
-      return {k - 1, (t - times[k - 1]) / (times[k] - times[k - 1])};
+    // Back a few segments, which callers alternating between the ends of an interval ask for.
+    for (int step = 0; step < 4 && t < times[k] && k > 0; ++step) {
+      if (t >= times[k - 1]) {
+        *hint = k - 1;
+        return {k - 1, (t - times[k - 1]) / (times[k] - times[k - 1])};
+      }
+      --k;
     }
-    // Forward a few segments before giving up on locality.
+    // Forward a few segments before giving up on locality (none if t is before the hint's key).
     for (int step = 0; step < 4 && k + 1 < n && t >= times[k]; ++step, ++k) {
       if (t < times[k + 1]) {
         *hint = k;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "rotation_matchers.hpp"
 #include "rotkey/express.hpp"
 #include "rotkey/refine.hpp"
@@ -38,6 +40,26 @@ TEST(Locate, FindsSegmentsAndClampsOutsideTheKeys) {
   EXPECT_EQ(locate(times, 2.0).u, 0.0);
   EXPECT_DOUBLE_EQ(locate(times, 3.0).u, 0.5);
   EXPECT_EQ(locate(times, 9.0).segment, 2u);
+}
+
+// The hinted search finds what the binary one finds from any hint: forward and backward steps,
+// jumps, times on keys, outside them, and hints past the end.
+TEST(Locate, AHintedSearchFindsWhatTheBinaryOneFinds) {
+  std::vector<double> times;
+  for (int k = 0; k < 200; ++k) times.push_back(0.01 * k + 0.0012 * (k % 7));  // uneven, increasing
+  std::mt19937 engine(5);
+  std::uniform_real_distribution<double> when(-0.1, 2.2);
+  std::uniform_int_distribution<int> step(-6, 6);
+  size_t hint = 0;
+  double t = 0.5;
+  for (int i = 0; i < 20000; ++i) {
+    t = i % 50 == 0 ? when(engine) : i % 13 == 0 ? times[static_cast<size_t>(i) % times.size()] : t + 0.004 * step(engine);
+    if (i % 997 == 0) hint = 100000;
+    const SegmentPosition hinted = locate(times, t, &hint), searched = locate(times, t);
+    ASSERT_EQ(hinted.segment, searched.segment) << t;
+    ASSERT_EQ(hinted.u, searched.u) << t;
+    ASSERT_EQ(hint, searched.segment) << t;
+  }
 }
 
 TEST(Playback, StepHoldsAndSlerpTakesTheShortPath) {
