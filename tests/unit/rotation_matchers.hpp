@@ -34,6 +34,15 @@ inline std::vector<Quat> randomRotations(size_t count, unsigned seed = 12345) {
   return out;
 }
 
+// `count` increasing key times from `start`, gaps drawn uniformly from [min_gap, max_gap).
+inline std::vector<double> unevenTimes(size_t count, double start, double min_gap, double max_gap, unsigned seed) {
+  std::mt19937 engine(seed);
+  std::uniform_real_distribution<double> gap(min_gap, max_gap);
+  std::vector<double> times = {start};
+  while (times.size() < count) times.push_back(times.back() + gap(engine));
+  return times;
+}
+
 inline Quat aboutAxis(const Vec3& axis, double angle) {
   const Vec3 n = glm::normalize(axis);
   return Quat(std::cos(angle / 2), n.x * std::sin(angle / 2), n.y * std::sin(angle / 2),

@@ -198,10 +198,7 @@ TEST(Bezier, UniformKeysMatchTheLectureConstruction) {
 
 TEST(Bezier, NonUniformControlsMatchTheLectureConstruction) {
   const std::vector<Quat> keys = walk(30, 53);
-  std::vector<double> times = {0.0};
-  std::mt19937 engine(54);
-  std::uniform_real_distribution<double> step(0.01, 0.1);
-  for (size_t k = 1; k < keys.size(); ++k) times.push_back(times.back() + step(engine));
+  const std::vector<double> times = test::unevenTimes(keys.size(), 0.0, 0.01, 0.1, 54);
   const BezierControls c = bezierControls(times, keys);
   for (size_t i = 1; i + 1 < keys.size(); ++i) {
     const double h_before = times[i] - times[i - 1], h_after = times[i + 1] - times[i];

@@ -24,10 +24,9 @@ std::vector<Quat> chainKeys(size_t count, unsigned seed) {
 
 TEST(SlerpChain, AgreesWithSlerpAtIncreasingTimesInsideAndOutsideTheKeys) {
   const std::vector<Quat> keys = chainKeys(12, 5);
-  std::vector<double> times = {0.5};
-  std::mt19937 engine(3);
+  const std::vector<double> times = test::unevenTimes(keys.size(), 0.5, 0.01, 0.9, 3);
+  std::mt19937 engine(4);
   std::uniform_real_distribution<double> gap(0.01, 0.9);
-  for (size_t k = 1; k < keys.size(); ++k) times.push_back(times.back() + gap(engine));
   SlerpChain chain(times, keys);
   // Samples before, between (several per segment, or none), on the keys, and after.
   std::vector<double> samples = {0.0, 0.2, 0.5};
