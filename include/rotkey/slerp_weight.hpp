@@ -38,21 +38,20 @@ class SlerpWeightsAt {
   // u in [0, 1]; terms in [1, kMaxTerms].
   SlerpWeightsAt(double u, int terms);
   // The weights of a pair with cos φ − 1 = d (d ≤ 0, within termsFor's range).
-  SlerpWeights operator()(double d) const { return (*this)(d, terms_); }
+  SlerpWeights operator()(double d) const { return sum(d, terms_); }
   // The same with the first `terms` terms only (1 ≤ terms ≤ the constructor's), for a pair
   // whose termsFor asks no more: one table at a fixed u serves pairs of any width.
+  SlerpWeights operator()(double d, int terms) const { return sum(d, terms); }
   // The same with the count known at compile time: unrolled, the coefficients stay in
   // registers across a chain of pairs.
   template <int kTerms>
   SlerpWeights fixed(double d) const {
-    double sum_u = coefficient_u_[kTerms - 1], sum_v = coefficient_v_[kTerms - 1];
-    for (int i = kTerms - 2; i >= 0; --i) {
-      sum_u = coefficient_u_[i] + d * sum_u;
-      sum_v = coefficient_v_[i] + d * sum_v;
-    }
-    return {v_ * (1 + d * sum_v), u_ * (1 + d * sum_u)};
+    return sum(d, kTerms);
   }
-  SlerpWeights operator()(double d, int terms) const {
+
+ private:
+  // Both series by Horner's rule in d (inline: a constant count unrolls).
+  SlerpWeights sum(double d, int terms) const {
     double sum_u = coefficient_u_[terms - 1], sum_v = coefficient_v_[terms - 1];
     for (int i = terms - 2; i >= 0; --i) {
       sum_u = coefficient_u_[i] + d * sum_u;
@@ -61,7 +60,6 @@ class SlerpWeightsAt {
     return {v_ * (1 + d * sum_v), u_ * (1 + d * sum_u)};
   }
 
- private:
   double u_, v_;
   int terms_;
   double coefficient_u_[kMaxTerms], coefficient_v_[kMaxTerms];  // c_{i+1}/(cos φ − 1)^(i+1)
