@@ -332,6 +332,21 @@ double checkPoints(CurveSampler& curve, double t0, SegmentPosition p0, const Qua
   return points.turnBound();
 }
 
+// The position (locate()) of the time sampleGrid samples for time t, from t's own position
+// `at_t`, without a search: the first key at or after t − keySnapSeconds(t) is at most one after
+// t's segment, and before it only where keys are within a snap of each other.
+SegmentPosition samplePositionAt(const std::vector<double>& keys, double t, SegmentPosition at_t) {
+  if (keys.empty()) return at_t;
+  const double from = t - keySnapSeconds(t);
+  size_t first = at_t.segment;
+  if (keys[first] < from) {
+    ++first;
+  } else {
+    while (first > 0 && keys[first - 1] >= from) --first;
+  }
+  return snapToKey(keys, first, t) == t ? at_t : SegmentPosition{first, 0.0};
+}
+
 // The positions of increasing times among the keys, as locate() and sampleGrid find them, from
 // one walk over the keys instead of a search for each question.
 class GridWalk {
@@ -347,23 +362,10 @@ class GridWalk {
     return {k, (t - keys_[k]) / (keys_[k + 1] - keys_[k])};
   }
   // The position of the time sampleGrid samples for grid time t, whose own position is `at_t`.
-  SegmentPosition samplePosition(double t, SegmentPosition at_t) {
-    const double snap = keySnapSeconds(t);
-    // On a key with none other within its snap before it (grids often fall on keys), t samples
-    // itself, as the search below would find.
-    const size_t k = at_t.segment;
-    if (at_t.u == 0 && k < keys_.size() && keys_[k] == t && (k == 0 || keys_[k - 1] < t - snap)) return at_t;
-    const double sampled = snapToKey(keys_, firstFrom(t - snap), t);
-    return sampled == t ? at_t : position(sampled);
-  }
+  SegmentPosition samplePosition(double t, SegmentPosition at_t) const { return samplePositionAt(keys_, t, at_t); }
 
  private:
-  // std::lower_bound and std::upper_bound, from where the last question left them.
-  size_t firstFrom(double x) {
-    while (from_ > 0 && keys_[from_ - 1] >= x) --from_;
-    while (from_ < keys_.size() && keys_[from_] < x) ++from_;
-    return from_;
-  }
+  // std::upper_bound, from where the last question left it.
   size_t firstAfter(double x) {
     while (after_ > 0 && keys_[after_ - 1] > x) --after_;
     while (after_ < keys_.size() && keys_[after_] <= x) ++after_;
@@ -371,7 +373,7 @@ class GridWalk {
   }
 
   const std::vector<double>& keys_;
-  size_t from_ = 0, after_ = 0;
+  size_t after_ = 0;
 };
 
 // The intended curve at a grid time, its key found from the curve's locate hint.
@@ -379,21 +381,11 @@ Quat sampleGrid(CurveSampler& curve, double t) {
   return curve.at(snapToKey(curve.track().times, firstKeyFrom(curve, t - keySnapSeconds(t)), t));
 }
 
-// sampleGrid(curve, t) from t's position (locate()), without a search: the first key at or after
-// t − keySnapSeconds(t) is at most one after t's segment, and before it only where keys are
-// within a snap of each other.
+// sampleGrid(curve, t) from t's position (locate()), without a search.
 Quat sampleGridAt(CurveSampler& curve, double t, SegmentPosition at_t) {
-  const std::vector<double>& keys = curve.track().times;
-  if (keys.empty()) return curve.at(t);
-  const double from = t - keySnapSeconds(t);
-  size_t first = at_t.segment;
-  if (keys[first] < from) {
-    ++first;
-  } else {
-    while (first > 0 && keys[first - 1] >= from) --first;
-  }
-  const double sampled = snapToKey(keys, first, t);
-  return sampled == t ? curve.atSegment(at_t.segment, at_t.u) : curve.atSegment(first, 0.0);
+  if (curve.track().times.empty()) return curve.at(t);  // the curve's only key
+  const SegmentPosition sample = samplePositionAt(curve.track().times, t, at_t);
+  return curve.atSegment(sample.segment, sample.u);
 }
 
 // Where appendSplit cuts (t0, t1): the middle, or for a chain of arcs the input key (a corner)
