@@ -40,14 +40,9 @@ class SlerpWeightsAt {
   // The weights of a pair with cos φ − 1 = d (d ≤ 0, within termsFor's range).
   SlerpWeights operator()(double d) const { return sum(d, terms_); }
   // The same with the first `terms` terms only (1 ≤ terms ≤ the constructor's), for a pair
-  // whose termsFor asks no more: one table at a fixed u serves pairs of any width.
+  // whose termsFor asks no more: one table at a fixed u serves pairs of any width. A count known
+  // at compile time unrolls, and the coefficients stay in registers across a chain of pairs.
   SlerpWeights operator()(double d, int terms) const { return sum(d, terms); }
-  // The same with the count known at compile time: unrolled, the coefficients stay in
-  // registers across a chain of pairs.
-  template <int kTerms>
-  SlerpWeights fixed(double d) const {
-    return sum(d, kTerms);
-  }
 
  private:
   // Both series by Horner's rule in d (inline: a constant count unrolls).

@@ -34,7 +34,7 @@ Quat deCasteljau(const Quat (&p)[4], const double (&d)[3], const Weights& weight
 template <int kTerms>
 Quat deCasteljauWith(const Quat (&p)[4], const double (&d)[3], double u) {
   const SlerpWeightsAt weights(u, kTerms);
-  return deCasteljau(p, d, [&weights](double cos_minus_one) { return weights.fixed<kTerms>(cos_minus_one); });
+  return deCasteljau(p, d, [&weights](double cos_minus_one) { return weights(cos_minus_one, kTerms); });
 }
 
 }  // namespace
